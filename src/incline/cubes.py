@@ -1,0 +1,51 @@
+"""A campaign's cube: its batches gathered into one dense (D, theta, Xi, ball) dataset.
+
+Public: assemble, build_to_file.
+Points missing from a non-product grid (a campaign given in V_i at several θ) are all-NaN with
+n_balls = 0. Each point keeps its first n_balls balls, so a cube never depends on batch_size.
+"""
+import logging
+
+import numpy as np
+import xarray as xr
+
+from incline import provenance, records
+
+STATUS_FILL = -1
+
+
+def assemble(batches, n_balls, attrs):
+    """The cube from batch datasets (each over D, theta, Xi of length 1 and ball)."""
+    by_point = {}
+    for ds in batches:
+        key = (float(ds.D), float(ds.theta), float(ds.Xi))
+        by_point.setdefault(key, []).append(ds)
+    points = {key: xr.concat(parts, dim="ball").sortby("ball").isel(ball=slice(0, n_balls))
+              for key, parts in by_point.items()}
+    short = [key for key, ds in points.items() if ds.sizes["ball"] < n_balls]
+    if short:
+        raise ValueError(f"points {short} have fewer than n_balls = {n_balls} balls in their batches")
+    cube = xr.combine_by_coords(
+        [ds.assign_coords(ball=np.arange(n_balls, dtype=np.int32)) for ds in points.values()],
+        combine_attrs="drop", fill_value={"status": np.int8(STATUS_FILL)},
+    )
+    cube = cube.transpose("D", "theta", "Xi", "ball")
+    real = cube["status"] != STATUS_FILL
+    cube["n_balls"] = real.sum("ball").astype(np.int32)
+    cube["n_balls"].attrs.update(units="1", long_name="number of simulated balls at the point")
+    for name in ("D", "theta", "Xi", "V_i", *records.VARIABLES):
+        cube[name].attrs.update(batches[0][name].attrs)
+    cube["status"].attrs.update(records.STATUS_ATTRS)
+    cube.attrs.update(attrs)
+    return cube
+
+
+def build_to_file(batch_paths, out_path, name, campaign, log_path):
+    """Gather a campaign's batch files into its cube and write it atomically."""
+    logging.basicConfig(filename=log_path, filemode="w", level=logging.INFO, format="%(asctime)s %(message)s")
+    batches = [xr.load_dataset(path) for path in batch_paths]
+    attrs = provenance.attrs(campaign, campaign=name, engine=campaign["engine"], bed=campaign["bed"],
+                             seed=batches[0].attrs["seed"])
+    cube = assemble(batches, campaign["n_balls"], attrs)
+    provenance.write_netcdf(cube, out_path, encoding={"status": {"_FillValue": np.int8(STATUS_FILL)}})
+    logging.info("cube %s: %s from %d batches", name, dict(cube.sizes), len(batches))

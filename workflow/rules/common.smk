@@ -1,0 +1,78 @@
+# Config validation and the helpers every rule file shares: paths, grid, seeds, code dependencies.
+from pathlib import Path
+
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import validate
+
+from incline import config as grid
+
+try:
+    validate(config, "../schemas/config.schema.yaml")
+except WorkflowError as error:
+    cause = next((a for a in error.args if hasattr(a, "json_path")), None)
+    if cause is None:
+        raise
+    raise WorkflowError(f"config error at {cause.json_path.replace('$.', '', 1)}: {cause.message}") from None
+try:
+    grid.check(config)
+except grid.ConfigError as error:
+    raise WorkflowError(f"config error: {error}") from None
+
+SRC = "src/incline"
+
+wildcard_constraints:
+    engine="dem3d|bds2d",
+    bed="[A-Za-z][A-Za-z0-9_]*",
+    campaign="[A-Za-z][A-Za-z0-9_]*",
+    D=r"[0-9]+(\.[0-9]+)?",
+    theta=r"[0-9]+(\.[0-9]+)?",
+    Xi=r"[0-9]+(\.[0-9]+)?",
+    Vi=r"[0-9]+(\.[0-9]+)?",
+    batch=r"[0-9]+",
+
+
+def sources(*names):
+    """src/ modules a rule depends on, so that editing one reruns exactly the jobs that use it."""
+    return [f"{SRC}/{name}.py" for name in names]
+
+
+def engine_sources(engine):
+    private = sorted(str(p) for p in Path(SRC).glob(f"_{engine}_*.py"))
+    return sources(engine, "engines", "batches", "records", "seeds", "launch", "provenance") + private
+
+
+def plain(value):
+    """Config values as builtins, so params compare equal across runs and hash stably."""
+    if isinstance(value, dict):
+        return {k: plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [plain(v) for v in value]
+    if isinstance(value, bool) or isinstance(value, str) or value is None:
+        return value
+    if isinstance(value, int):
+        return int(value)
+    return float(value)
+
+
+def batch_paths(name):
+    """Every batch file a campaign needs."""
+    c = config["campaigns"][name]
+    n = grid.batch_count(c["n_balls"], config["batch_size"])
+    return [f"results/sims/{c['engine']}/{c['bed']}/D{D}/theta{theta}/Xi{Xi}/batch{b}.nc"
+            for D, theta, Xi in grid.campaign_points(config, name) for b in range(n)]
+
+
+def trace_paths(name):
+    t = config["traces"][name]
+    return [f"results/traces/{t['engine']}/{t['bed']}/D{D}/theta{theta}/Vi{Vi}/trace.nc"
+            for D, theta, Vi in grid.trace_points(config, name)]
+
+
+def final_targets():
+    return (
+        [f"results/beds/{bed}.nc" for bed in config["beds"]]
+        + [f"results/cubes/{name}.nc" for name in config["campaigns"]]
+        + [f"results/fits/{name}.nc" for name in config["campaigns"]]
+        + [p for name in config["traces"] for p in trace_paths(name)]
+        + figure_targets()
+    )

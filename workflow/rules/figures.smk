@@ -1,0 +1,77 @@
+# One figure per paper figure, plus the regime map and each bed's diagnostics.
+from incline.figures import FIGURES
+
+FIGURE_DIR = Path(SRC, "figures")
+FIGURE_SHARED = sorted(str(p) for p in FIGURE_DIR.iterdir()
+                       if p.suffix in (".py", ".mplstyle") and p.stem not in FIGURES.values())
+EXTRA_FIGURES = {"regime_map": "regime_map", "bed": "bed_diagnostics"}
+
+
+def figure_code(module):
+    return [str(FIGURE_DIR / f"{module}.py")] + FIGURE_SHARED + sources("figurefile")
+
+
+def figure_files(stem):
+    return [f"results/figures/{stem}.{ext}" for ext in ("png", "pdf")]
+
+
+def figure_targets():
+    paper = [p for fig in config["figures"] if fig != "table1" for p in figure_files(f"{fig}_{FIGURES[fig]}")]
+    tables = ["results/tables/table1.csv"] if "table1" in config["figures"] else []
+    beds = [p for bed in config["beds"] for p in figure_files(f"bed_{bed}")]
+    return paper + tables + beds + figure_files("regime_map") + ["results/scorecard.md"]
+
+
+def figure_inputs(w):
+    options = config["figures"][w.fig]
+    if "traces" in options:
+        return {"traces": trace_paths(options["traces"]), "code": figure_code(FIGURES[w.fig])}
+    name = options["campaign"]
+    return {"cube": f"results/cubes/{name}.nc", "fit": f"results/fits/{name}.nc",
+            "code": figure_code(FIGURES[w.fig])}
+
+
+rule figure:
+    input:
+        unpack(figure_inputs),
+    output:
+        png=report("results/figures/{fig}_{module}.png", caption="../report/{fig}.rst", category="Paper figures"),
+        pdf="results/figures/{fig}_{module}.pdf",
+    wildcard_constraints:
+        fig=r"fig[0-9]{2}",
+        module="[a-z_]+",
+    params:
+        options=lambda w: {k: plain(v) for k, v in config["figures"][w.fig].items()
+                           if k not in ("campaign", "traces")},
+    log:
+        "logs/figure/{fig}_{module}.log",
+    script:
+        "../scripts/figure.py"
+
+
+rule regime_map:
+    input:
+        fits=[f"results/fits/{name}.nc" for name in config["campaigns"]],
+        code=figure_code(EXTRA_FIGURES["regime_map"]),
+    output:
+        png=report("results/figures/regime_map.png", caption="../report/regime_map.rst", category="Extra figures"),
+        pdf="results/figures/regime_map.pdf",
+    params:
+        campaigns=list(config["campaigns"]),
+    log:
+        "logs/figure/regime_map.log",
+    script:
+        "../scripts/regime_map.py"
+
+
+rule bed_figure:
+    input:
+        bed="results/beds/{bed}.nc",
+        code=figure_code(EXTRA_FIGURES["bed"]) + sources("bed_diagnostics"),
+    output:
+        png=report("results/figures/bed_{bed}.png", caption="../report/bed.rst", category="Extra figures"),
+        pdf="results/figures/bed_{bed}.pdf",
+    log:
+        "logs/figure/bed_{bed}.log",
+    script:
+        "../scripts/bed_figure.py"

@@ -1,0 +1,66 @@
+# Fits per campaign, Table I and the scorecard against the paper's quoted values.
+FIT_CODE = sorted(str(p) for p in Path(SRC, "fit").glob("*.py")) + sources("fitfile", "provenance")
+PAPER_VALUES = "config/paper_values.yaml"
+
+
+def figure_campaign(fig):
+    return config["figures"][fig]["campaign"]
+
+
+rule fit:
+    input:
+        cube="results/cubes/{campaign}.nc",
+        code=FIT_CODE,
+    output:
+        "results/fits/{campaign}.nc",
+    params:
+        fit=plain(config["fit"]),
+    log:
+        "logs/fit/{campaign}.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=20,
+    script:
+        "../scripts/fit.py"
+
+
+rule table1:
+    input:
+        fit=lambda w: f"results/fits/{figure_campaign('table1')}.nc",
+        paper=PAPER_VALUES,
+        code=sources("tables", "fitfile"),
+    output:
+        csv=report("results/tables/table1.csv", caption="../report/table1.rst", category="Tables"),
+        md="results/tables/table1.md",
+        tex="results/tables/table1.tex",
+    log:
+        "logs/table1.log",
+    script:
+        "../scripts/table1.py"
+
+
+SCORED = [f"fig{n:02d}" for n in range(1, 10)]
+
+
+def scored_fits():
+    """The fit file behind each figure that the scorecard checks, by figure id."""
+    return {fig: f"results/fits/{figure_campaign(fig)}.nc" for fig in SCORED
+            if "campaign" in config["figures"].get(fig, {})}
+
+
+rule scorecard:
+    input:
+        fits=sorted(set(scored_fits().values())),
+        traces=[p for name in config["traces"] for p in trace_paths(name)],
+        paper=PAPER_VALUES,
+        code=sources("scorecard", "fitfile"),
+    output:
+        md=report("results/scorecard.md", caption="../report/scorecard.rst", category="Scorecard"),
+        json="results/scorecard.json",
+    params:
+        fits=scored_fits(),
+    log:
+        "logs/scorecard.log",
+    script:
+        "../scripts/scorecard.py"

@@ -1,0 +1,52 @@
+# Simulation batches and single trajectories. A batch file is shared by every campaign holding its point.
+
+
+rule simulate:
+    input:
+        bed="results/beds/{bed}.nc",
+        code=lambda w: engine_sources(w.engine),
+    output:
+        "results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
+    params:
+        engine=lambda w: plain(config["engines"][w.engine]),
+        batch_size=config["batch_size"],
+        seed=config["seed"],
+    log:
+        "logs/simulate/{engine}/{bed}/D{D}_theta{theta}_Xi{Xi}_b{batch}.log",
+    benchmark:
+        "benchmarks/out/simulate/{engine}/{bed}/D{D}_theta{theta}_Xi{Xi}_b{batch}.tsv"
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=60,
+    group:
+        "simulate"
+    script:
+        "../scripts/simulate.py"
+
+
+def trace_settings(w):
+    """The trace set that holds this trajectory (its run length and sampling)."""
+    for name, t in config["traces"].items():
+        if (t["engine"], t["bed"]) == (w.engine, w.bed) and (w.D, w.theta, w.Vi) in grid.trace_points(config, name):
+            return {"t_max_s": float(t["t_max_s"]), "sample_dt_s": float(t["sample_dt_s"])}
+    raise WorkflowError(f"no trace set in the config holds {w}")
+
+
+rule trace:
+    input:
+        bed="results/beds/{bed}.nc",
+        code=lambda w: engine_sources(w.engine) + sources("traces"),
+    output:
+        "results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
+    params:
+        engine=lambda w: plain(config["engines"][w.engine]),
+        run=trace_settings,
+    log:
+        "logs/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.log",
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=30,
+    script:
+        "../scripts/trace.py"

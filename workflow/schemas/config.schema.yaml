@@ -1,0 +1,130 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  The pipeline's one config. Paper units with the unit in the key's name (mm, cm, degree, cm/s);
+  the library converts to SI. Unknown keys are errors.
+type: object
+additionalProperties: false
+required: [seed, batch_size, beds, engines, campaigns, traces, fit, figures]
+
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  positive_list:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {$ref: "#/$defs/positive"}
+  angle_list:
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+  name: {type: string, pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+
+properties:
+  seed: {type: integer, minimum: 0, description: global seed of every batch's SeedSequence}
+  batch_size: {type: integer, minimum: 1, description: balls per simulation batch file}
+
+  beds:
+    type: object
+    minProperties: 1
+    propertyNames: {$ref: "#/$defs/name"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [length_cm, width_cm, r_min_mm, r_max_mm, fraction, seed]
+      properties:
+        length_cm: {$ref: "#/$defs/positive"}
+        width_cm: {$ref: "#/$defs/positive"}
+        r_min_mm: {$ref: "#/$defs/positive"}
+        r_max_mm: {$ref: "#/$defs/positive"}
+        fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.84}
+        height_jitter_mm: {type: number, minimum: 0, default: 0.0}
+        seed: {type: integer, minimum: 0}
+
+  engines:
+    type: object
+    additionalProperties: false
+    minProperties: 1
+    properties:
+      dem3d:
+        type: object
+        additionalProperties: false
+        required: [e_n, mu, t_c_s, dt_per_t_c, contact_law, clip_normal_force, v_stop_cm_s, t_rest_s, t_max_s]
+        properties:
+          e_n: {type: number, exclusiveMinimum: 0, maximum: 1}
+          mu: {type: number, minimum: 0}
+          t_c_s: {$ref: "#/$defs/positive"}
+          dt_per_t_c: {type: number, exclusiveMinimum: 0, maximum: 0.02, description: "dt = t_c × this (≤ 1/50)"}
+          contact_law: {enum: [linear, hertz]}
+          clip_normal_force: {type: boolean}
+          v_stop_cm_s: {$ref: "#/$defs/positive"}
+          t_rest_s: {$ref: "#/$defs/positive"}
+          t_max_s: {$ref: "#/$defs/positive"}
+          g_m_s2: {type: number, minimum: 0, default: 9.81}
+          density_kg_m3: {$ref: "#/$defs/positive", default: 7850}
+      bds2d:
+        type: object
+        additionalProperties: false
+        required: [e_n, mu]
+        properties:
+          e_n: {type: number, exclusiveMinimum: 0, maximum: 1}
+          mu: {type: number, minimum: 0}
+          g_m_s2: {type: number, minimum: 0, default: 9.81}
+          line_per_ball: {type: boolean, default: true}
+
+  campaigns:
+    type: object
+    minProperties: 1
+    propertyNames: {$ref: "#/$defs/name"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [engine, bed, D_mm, theta_deg, n_balls]
+      oneOf:
+        - required: [Xi_cm]
+        - required: [V_i_cm_s]
+      properties:
+        engine: {type: string}
+        bed: {type: string}
+        D_mm: {$ref: "#/$defs/positive_list"}
+        theta_deg: {$ref: "#/$defs/angle_list"}
+        Xi_cm: {$ref: "#/$defs/positive_list"}
+        V_i_cm_s: {$ref: "#/$defs/positive_list"}
+        n_balls: {type: integer, minimum: 1}
+
+  traces:
+    type: object
+    propertyNames: {$ref: "#/$defs/name"}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [engine, bed, D_mm, theta_deg, V_i_cm_s, t_max_s, sample_dt_s]
+      properties:
+        engine: {const: dem3d}
+        bed: {type: string}
+        D_mm: {$ref: "#/$defs/positive"}
+        theta_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+        V_i_cm_s: {$ref: "#/$defs/positive_list"}
+        t_max_s: {$ref: "#/$defs/positive"}
+        sample_dt_s: {$ref: "#/$defs/positive"}
+
+  fit:
+    type: object
+    additionalProperties: false
+    required: [n_boot, seed]
+    properties:
+      L0_mm: {oneOf: [{type: number, minimum: 0}, {const: auto}], default: auto}
+      n_boot: {type: integer, minimum: 0}
+      seed: {type: integer, minimum: 0}
+
+  figures:
+    type: object
+    propertyNames:
+      enum: [fig01, fig02, fig03, fig04, fig05, fig06, fig07, fig08, fig09, fig10, fig11, fig12, table1]
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        campaign: {type: string}
+        traces: {type: string}
+        bins: {type: integer, minimum: 2}

@@ -1,0 +1,4 @@
+from incline import figurefile
+
+figurefile.regime_map(dict(zip(snakemake.params.campaigns, snakemake.input.fits)),
+                      snakemake.output.png, snakemake.output.pdf)
