@@ -1,0 +1,10 @@
+"""Statistics of the stopping distances: censoring-aware α, L*, θ_T, the friction model, regimes.
+
+Public: exponential_tail, kaplan_meier_median, mean_trapped, transition_angle, L_star_divergence,
+phenomenological, model_L, classify_regime, fit_campaign (and their result dataclasses).
+SI units; angles in degrees. Degenerate inputs give NaN with a `reason`, never an exception.
+"""
+from .tails import TailFit, auto_L0, exponential_tail
+from .survival import MedianFit, kaplan_meier, kaplan_meier_median, mean_trapped
+from .transition import DivergenceFit, TransitionFit, L_star_divergence, transition_angle
+from .phenomenological import PhenomFit, model_L, phenomenological

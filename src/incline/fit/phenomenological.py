@@ -1,0 +1,141 @@
+"""The phenomenological friction model of paper Sec. IV.B, fitted to the mean stopping distance L̃(V).
+
+Public: PhenomFit, phenomenological, model_L.
+Above V_l the friction is constant (deceleration K), between V_min and V_l it is viscous (a V):
+  L̃ = (V² − V_l²)/2K + (V_l − V_min)/a   for V > V_l   (eq. Xb, linear in V²)
+  L̃ = (V − V_min)/a                      for V ≤ V_l   (eq. Xs, linear in V)
+As the paper does, K comes from the slope of the linear part in V² and its intercept j, a and V_min
+from the curved part, and V_l is the smaller root of j = −V_l²/2K + (V_l − V_min)/a. The split between
+the parts is the one with the least total weighted SSE.
+"""
+from dataclasses import dataclass
+
+import numpy as np
+
+MIN_LINEAR = 3   # points on the V² line
+MIN_CURVED = 2   # points on the curved (viscous) part
+
+
+@dataclass(frozen=True)
+class PhenomFit:
+    K: float                  # m s-2
+    K_ci: tuple
+    V_l: float                # m/s
+    V_l_ci: tuple
+    a: float                  # s-1
+    a_ci: tuple
+    V_min: float              # m/s
+    V_min_ci: tuple
+    j: float                  # m, intercept of the V² line
+    linear_from: float        # m/s, the lowest V of the linear range
+    n_linear: int
+    n_curved: int
+    reason: str = ""
+
+
+def model_L(V, K, V_l, a, V_min):
+    """L̃(V) of the model (m), for arrays of V (m/s)."""
+    V = np.asarray(V, dtype=np.float64)
+    return np.where(V > V_l, (V**2 - V_l**2) / (2 * K) + (V_l - V_min) / a, (V - V_min) / a)
+
+
+def _wls(x, w, Y):
+    """Weighted fit Y ≈ c0 + c1 x for every row of Y: (c0, c1, SSE)."""
+    X = np.column_stack([np.ones_like(x), x])
+    XtW = X.T * w
+    beta = np.linalg.solve(XtW @ X, XtW @ Y.T)
+    resid = Y - (X @ beta).T
+    return beta[0], beta[1], (w * resid**2).sum(axis=1)
+
+
+def _params(j, slope_lin, c0, c1):
+    """(K, a, V_min, V_l) from the two straight lines; V_l NaN where they do not cross."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        K = 1.0 / (2.0 * slope_lin)
+        a = 1.0 / c1
+        V_min = -c0 / c1
+        # V_l²/2K − V_l/a + (V_min/a + j) = 0; smaller root in the cancellation-free form
+        q = V_min / a + j
+        disc = (K / a) ** 2 - 2.0 * K * q
+        V_l = 2.0 * K * q / (K / a + np.sqrt(disc))
+        bad = ~((disc >= 0) & (K > 0) & (a > 0))
+    return K, a, V_min, np.where(bad, np.nan, V_l)
+
+
+def _fit_rows(V, w, Y, min_linear, min_curved):
+    n = V.size
+    ks = list(range(min_curved, n - min_linear + 1))
+    R = Y.shape[0]
+    sse = np.empty((len(ks), R))
+    coef = np.empty((len(ks), 4, R))
+    for i, k in enumerate(ks):
+        c0, c1, s_cur = _wls(V[:k], w[:k], Y[:, :k])
+        j, sl, s_lin = _wls(V[k:] ** 2, w[k:], Y[:, k:])
+        sse[i] = s_cur + s_lin
+        coef[i] = (j, sl, c0, c1)
+    best = np.argmin(sse, axis=0)
+    cols = np.arange(R)
+    j, sl, c0, c1 = (coef[best, m, cols] for m in range(4))
+    return np.asarray(ks)[best], j, sl, c0, c1, sse[best, cols]
+
+
+def _ci(x):
+    x = x[np.isfinite(x)]
+    if x.size < 20:
+        return (np.nan, np.nan)
+    return (float(np.percentile(x, 2.5)), float(np.percentile(x, 97.5)))
+
+
+def _nan_phenom(reason, K=np.nan, j=np.nan, linear_from=np.nan, n_linear=0):
+    nan2 = (np.nan, np.nan)
+    return PhenomFit(K, nan2, np.nan, nan2, np.nan, nan2, np.nan, nan2, j, linear_from, n_linear, 0, reason)
+
+
+def phenomenological(V, L_mean, L_se=None, *, n_boot=1000, seed=0, min_linear=MIN_LINEAR,
+                     min_curved=MIN_CURVED):
+    """Fit K, V_l, a, V_min (SI) to mean stopping distances L̃ (m) at launch speeds V (m/s).
+
+    L_se: standard errors of L̃ (m), used as weights 1/SE² and for the parametric bootstrap
+      (n_boot replicates of L̃ ± SE, split re-chosen in each) that gives every 95% CI. Without
+      usable SEs the weights are uniform and the bootstrap noise is the fit's residual scatter.
+    With fewer than min_linear + min_curved points only K is fitted, from all points as a V² line.
+    """
+    V = np.asarray(V, dtype=np.float64).ravel()
+    L = np.asarray(L_mean, dtype=np.float64).ravel()
+    se = np.full(V.shape, np.nan) if L_se is None else np.asarray(L_se, dtype=np.float64).ravel()
+    ok = np.isfinite(V) & np.isfinite(L)
+    order = np.argsort(V[ok], kind="stable")
+    V, L, se = V[ok][order], L[ok][order], se[ok][order]
+    n = V.size
+    if np.unique(V).size < 3:
+        return _nan_phenom(f"too few launch speeds with a finite L̃ ({np.unique(V).size} < 3)")
+    good_se = np.isfinite(se) & (se > 0)
+    w = np.where(good_se, 1.0 / np.where(good_se, se, 1.0) ** 2, np.nan)
+    w = np.where(good_se, w, np.median(w[good_se])) if good_se.any() else np.ones(n)
+
+    if n < min_linear + min_curved:
+        j, sl, _ = _wls(V**2, w, L[None, :])
+        K = float(1.0 / (2.0 * sl[0]))
+        return _nan_phenom(f"only {n} speeds: K from a single V² line; a, V_min, V_l need "
+                           f"{min_linear + min_curved}", K, float(j[0]), float(V[0]), n)
+
+    k, j, sl, c0, c1, sse = _fit_rows(V, w, L[None, :], min_linear, min_curved)
+    K, a, V_min, V_l = (float(x[0]) for x in _params(j, sl, c0, c1))
+    k = int(k[0])
+
+    rng = np.random.default_rng(seed)
+    if good_se.any():
+        sig = 1.0 / np.sqrt(w)
+    else:
+        sig = np.full(n, np.sqrt(sse[0] / max(n - 4, 1)))
+    Y = L + sig * rng.standard_normal((int(n_boot), n))
+    _, bj, bsl, bc0, bc1, _ = _fit_rows(V, w, Y, min_linear, min_curved)
+    bK, ba, bVmin, bVl = _params(bj, bsl, bc0, bc1)
+
+    reason = ""
+    if not np.isfinite(V_l):
+        reason = "the V² line and the viscous line do not cross (no real root for V_l)"
+    elif not (K > 0 and a > 0):
+        reason = "non-physical slopes (K ≤ 0 or a ≤ 0)"
+    return PhenomFit(K, _ci(bK), V_l, _ci(bVl), a, _ci(ba), V_min, _ci(bVmin), float(j[0]),
+                     float(V[k]), n - k, k, reason)
