@@ -9,8 +9,8 @@ from incline import config as grid
 try:
     validate(config, "../schemas/config.schema.yaml")
 except WorkflowError as error:
-    cause = next((a for a in error.args if hasattr(a, "json_path")), None)
-    if cause is None:
+    cause = error.__context__  # the jsonschema ValidationError, which names the key
+    if not hasattr(cause, "json_path"):
         raise
     raise WorkflowError(f"config error at {cause.json_path.replace('$.', '', 1)}: {cause.message}") from None
 try:

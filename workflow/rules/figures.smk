@@ -4,7 +4,6 @@ from incline.figures import FIGURES
 FIGURE_DIR = Path(SRC, "figures")
 FIGURE_SHARED = sorted(str(p) for p in FIGURE_DIR.iterdir()
                        if p.suffix in (".py", ".mplstyle") and p.stem not in FIGURES.values())
-EXTRA_FIGURES = {"regime_map": "regime_map", "bed": "bed_diagnostics"}
 
 
 def figure_code(module):
@@ -52,7 +51,7 @@ rule figure:
 rule regime_map:
     input:
         fits=[f"results/fits/{name}.nc" for name in config["campaigns"]],
-        code=figure_code(EXTRA_FIGURES["regime_map"]),
+        code=figure_code(FIGURES["regime_map"]),
     output:
         png=report("results/figures/regime_map.png", caption="../report/regime_map.rst", category="Extra figures"),
         pdf="results/figures/regime_map.pdf",
@@ -67,7 +66,7 @@ rule regime_map:
 rule bed_figure:
     input:
         bed="results/beds/{bed}.nc",
-        code=figure_code(EXTRA_FIGURES["bed"]) + sources("bed_diagnostics"),
+        code=figure_code(FIGURES["bed"]) + sources("bed_diagnostics"),
     output:
         png=report("results/figures/bed_{bed}.png", caption="../report/bed.rst", category="Extra figures"),
         pdf="results/figures/bed_{bed}.pdf",

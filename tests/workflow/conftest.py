@@ -1,0 +1,67 @@
+"""Workflow fixtures: a private copy of the workflow in a temporary folder, and a planner.
+
+The copy holds Snakefile, workflow/, config/, profiles/ and src/ (the rules list src/ files as
+inputs), so tests can edit any of them without touching the checkout.
+"""
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[2]
+COPIED = ("Snakefile", "workflow", "config", "profiles", "src")
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+
+
+def copy_workflow(dest):
+    dest.mkdir(parents=True)
+    for name in COPIED:
+        source = ROOT / name
+        if source.is_dir():
+            shutil.copytree(source, dest / name, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+        else:
+            shutil.copy2(source, dest / name)
+    return dest
+
+
+def snakemake(workdir, *args, check=True, timeout=600):
+    """Run snakemake in workdir; returns the CompletedProcess (stdout and stderr merged)."""
+    result = subprocess.run(SNAKEMAKE + list(args), cwd=workdir, capture_output=True, text=True,
+                            timeout=timeout)
+    result.output = result.stdout + result.stderr
+    if check and result.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed:\n{result.output[-4000:]}")
+    return result
+
+
+def planned(workdir, *targets):
+    """The set of (rule, first output) that `snakemake -n` would run."""
+    out = snakemake(workdir, "-n", "--cores", "2", *targets).output
+    jobs, rule = set(), None
+    for line in out.splitlines():
+        match = re.match(r"^(?:local)?rule (\w+):", line.strip())
+        if match:
+            rule = match.group(1)
+        elif rule and line.strip().startswith("output:"):
+            jobs.add((rule, line.split(":", 1)[1].strip().split(",")[0]))
+            rule = None
+    if not jobs and "Nothing to be done" not in out:
+        raise AssertionError(f"could not parse the dry run:\n{out[-3000:]}")
+    return jobs
+
+
+def read_config(workdir):
+    return yaml.safe_load((workdir / "config" / "config.yaml").read_text())
+
+
+def write_config(workdir, config):
+    (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+
+
+@pytest.fixture
+def workflow_copy(tmp_path):
+    return copy_workflow(tmp_path / "wf")

@@ -1,0 +1,45 @@
+"""A bad config fails before any job runs, with one message naming the key, and writes nothing."""
+import copy
+
+import pytest
+
+from conftest import read_config, snakemake, write_config
+
+CASES = {
+    "unknown top-level key": (lambda c: c.update(colour="blue"), "colour"),
+    "unknown campaign key": (lambda c: c["campaigns"]["histograms"].update(nballs=3), "nballs"),
+    "negative diameter": (lambda c: c["campaigns"]["histograms"].update(D_mm=[-2]), "campaigns.histograms.D_mm"),
+    "zero diameter": (lambda c: c["campaigns"]["histograms"].update(D_mm=[0]), "campaigns.histograms.D_mm"),
+    "angle of 95 degrees": (lambda c: c["campaigns"]["histograms"].update(theta_deg=[95]),
+                            "campaigns.histograms.theta_deg"),
+    "angle of 0 degrees": (lambda c: c["campaigns"]["alpha_sweep"].update(theta_deg=[0, 2]),
+                           "campaigns.alpha_sweep.theta_deg"),
+    "r_min above r_max": (lambda c: c["beds"]["sand"].update(r_min_mm=0.3), "beds.sand"),
+    "fraction above 0.84": (lambda c: c["beds"]["sand"].update(fraction=0.9), "beds.sand.fraction"),
+    "fraction of zero": (lambda c: c["beds"]["md"].update(fraction=0), "beds.md.fraction"),
+    "empty list": (lambda c: c["campaigns"]["histograms"].update(Xi_cm=[]), "campaigns.histograms.Xi_cm"),
+    "missing bed": (lambda c: c["campaigns"]["histograms"].update(bed="gravel"), "campaigns.histograms.bed"),
+    "missing engine": (lambda c: c["campaigns"]["histograms"].update(engine="lattice_boltzmann"),
+                       "campaigns.histograms.engine"),
+    "figure naming a missing campaign": (lambda c: c["figures"]["fig01"].update(campaign="nowhere"),
+                                         "figures.fig01.campaign"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(CASES))
+def test_bad_config_fails_before_any_job(workflow_copy, case):
+    edit, key = CASES[case]
+    config = copy.deepcopy(read_config(workflow_copy))
+    edit(config)
+    write_config(workflow_copy, config)
+    result = snakemake(workflow_copy, "-n", "--cores", "1", check=False)
+    assert result.returncode != 0
+    errors = [line for line in result.output.splitlines() if "config error" in line]
+    assert len(errors) == 1, result.output[-2000:]
+    assert key in errors[0], errors[0]
+    assert not (workflow_copy / "results").exists()
+
+
+def test_default_config_is_valid(workflow_copy):
+    result = snakemake(workflow_copy, "-n", "--cores", "1", check=False)
+    assert "config error" not in result.output
