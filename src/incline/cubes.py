@@ -18,16 +18,16 @@ def assemble(batches, n_balls, attrs):
     """The cube from batch datasets (each over D, theta, Xi of length 1 and ball)."""
     by_point = {}
     for ds in batches:
-        key = (float(ds.D), float(ds.theta), float(ds.Xi))
+        key = (ds.D.item(), ds.theta.item(), ds.Xi.item())
         by_point.setdefault(key, []).append(ds)
-    points = {key: xr.concat(parts, dim="ball").sortby("ball").isel(ball=slice(0, n_balls))
+    points = {key: xr.concat(parts, dim="ball", data_vars="minimal", coords="minimal", compat="equals").sortby("ball").isel(ball=slice(0, n_balls))
               for key, parts in by_point.items()}
     short = [key for key, ds in points.items() if ds.sizes["ball"] < n_balls]
     if short:
         raise ValueError(f"points {short} have fewer than n_balls = {n_balls} balls in their batches")
     cube = xr.combine_by_coords(
         [ds.assign_coords(ball=np.arange(n_balls, dtype=np.int32)) for ds in points.values()],
-        combine_attrs="drop", fill_value={"status": np.int8(STATUS_FILL)},
+        combine_attrs="drop", join="outer", data_vars="all", fill_value={"status": np.int8(STATUS_FILL)},
     )
     cube = cube.transpose("D", "theta", "Xi", "ball")
     real = cube["status"] != STATUS_FILL
