@@ -8,3 +8,5 @@ from .tails import TailFit, auto_L0, exponential_tail
 from .survival import MedianFit, kaplan_meier, kaplan_meier_median, mean_trapped
 from .transition import DivergenceFit, TransitionFit, L_star_divergence, transition_angle
 from .phenomenological import PhenomFit, model_L, phenomenological
+from .regimes import REGIME_A, REGIME_B, REGIME_C, REGIME_NONE, classify_regime
+from .campaign import DEFAULTS, fit_campaign
