@@ -19,8 +19,6 @@ rule simulate:
     resources:
         mem_mb=800,
         runtime=60,
-    group:
-        "simulate"
     script:
         "../scripts/simulate.py"
 
