@@ -1,0 +1,129 @@
+"""Edit the config or the code, rerun only what changed (DESIGN §3).
+
+One real run of the tiny config; each test edits a copy of the finished tree and compares the jobs
+`snakemake -n` plans with the exact set the edit should touch.
+"""
+import shutil
+from pathlib import Path
+
+import pytest
+import yaml
+
+from conftest import copy_workflow, planned, read_config, snakemake, write_config
+
+pytestmark = pytest.mark.slow
+TINY = Path(__file__).with_name("tiny.yaml")
+
+
+@pytest.fixture(scope="module")
+def finished(tmp_path_factory):
+    """The tiny workflow, run to the end once."""
+    workdir = copy_workflow(tmp_path_factory.mktemp("finished") / "wf")
+    shutil.copy(TINY, workdir / "config" / "config.yaml")
+    snakemake(workdir, "--cores", "2")
+    return workdir
+
+
+@pytest.fixture
+def tree(finished, tmp_path):
+    """A private copy of the finished tree (mtimes and .snakemake metadata kept)."""
+    return Path(shutil.copytree(finished, tmp_path / "wf", symlinks=True))
+
+
+def batch_outputs(config, campaign, batches=None):
+    c = config["campaigns"][campaign]
+    from incline import config as grid
+    n = grid.batch_count(c["n_balls"], config["batch_size"])
+    return {("simulate", f"results/sims/{c['engine']}/{c['bed']}/D{D}/theta{t}/Xi{X}/batch{b}.nc")
+            for D, t, X in grid.campaign_points(config, campaign) for b in (batches or range(n))}
+
+
+def downstream(config, campaigns, traces=False):
+    """The cube, fit, figure, table and scorecard jobs that follow from changed campaigns/traces."""
+    from incline.figures import FIGURES
+    jobs = set()
+    for name in campaigns:
+        jobs |= {("cube", f"results/cubes/{name}.nc"), ("fit", f"results/fits/{name}.nc")}
+    scored = False
+    for fig, options in config["figures"].items():
+        if options.get("campaign") in campaigns or (traces and "traces" in options):
+            if fig == "table1":
+                jobs.add(("table1", "results/tables/table1.csv"))
+            else:
+                jobs.add(("figure", f"results/figures/{fig}_{FIGURES[fig]}.png"))
+            scored |= fig in {f"fig{n:02d}" for n in range(1, 10)} or traces
+    if campaigns:
+        jobs.add(("regime_map", "results/figures/regime_map.png"))
+    if scored:
+        jobs.add(("scorecard", "results/scorecard.md"))
+    return jobs
+
+
+def test_second_dry_run_has_nothing_to_do(tree):
+    assert planned(tree) == set()
+
+
+def test_adding_one_theta_runs_only_its_batches_and_that_campaign(tree):
+    config = read_config(tree)
+    config["campaigns"]["sweep"]["theta_deg"].append(4.2)
+    write_config(tree, config)
+    new = {job for job in batch_outputs(config, "sweep") if "theta4.2/" in job[1]}
+    assert planned(tree) == new | downstream(config, {"sweep"})
+
+
+def test_raising_n_balls_runs_only_the_new_batches(tree):
+    config = read_config(tree)
+    config["campaigns"]["hist"]["n_balls"] += config["batch_size"]
+    write_config(tree, config)
+    assert planned(tree) == batch_outputs(config, "hist", batches=[1]) | downstream(config, {"hist"})
+
+
+def test_a_figure_option_reruns_that_figure_only(tree):
+    config = read_config(tree)
+    config["figures"]["fig01"]["bins"] = 7
+    write_config(tree, config)
+    assert planned(tree) == {("figure", "results/figures/fig01_stopping_histograms.png")}
+
+
+def dem3d_campaigns(config):
+    return {name for name, c in config["campaigns"].items() if c["engine"] == "dem3d"}
+
+
+def trace_jobs(config):
+    from incline import config as grid
+    return {("trace", f"results/traces/{t['engine']}/{t['bed']}/D{D}/theta{th}/Vi{V}/trace.nc")
+            for name, t in config["traces"].items() for D, th, V in grid.trace_points(config, name)}
+
+
+def test_dem3d_restitution_reruns_every_dem3d_batch_and_no_bds2d_batch(tree):
+    config = read_config(tree)
+    config["engines"]["dem3d"]["e_n"] = 0.55
+    write_config(tree, config)
+    campaigns = dem3d_campaigns(config)
+    expected = set().union(*(batch_outputs(config, c) for c in campaigns))
+    assert planned(tree) == expected | trace_jobs(config) | downstream(config, campaigns, traces=True)
+
+
+def test_editing_a_bed_reruns_that_bed_and_what_stands_on_it(tree):
+    config = read_config(tree)
+    config["beds"]["sand"]["height_jitter_mm"] = 0.05
+    write_config(tree, config)
+    campaigns = {name for name, c in config["campaigns"].items() if c["bed"] == "sand"}
+    expected = {("bed", "results/beds/sand.nc"), ("bed_figure", "results/figures/bed_sand.png")}
+    expected |= set().union(*(batch_outputs(config, c) for c in campaigns))
+    assert planned(tree) == expected | downstream(config, campaigns)
+
+
+def test_editing_the_dem3d_source_reruns_dem3d_work_only(tree):
+    with open(tree / "src" / "incline" / "dem3d.py", "a") as handle:
+        handle.write("\n# an edit\n")
+    config = read_config(tree)
+    campaigns = dem3d_campaigns(config)
+    expected = set().union(*(batch_outputs(config, c) for c in campaigns))
+    assert planned(tree) == expected | trace_jobs(config) | downstream(config, campaigns, traces=True)
+
+
+def test_editing_a_figure_module_reruns_that_figure_only(tree):
+    with open(tree / "src" / "incline" / "figures" / "stopping_histograms.py", "a") as handle:
+        handle.write("\n# an edit\n")
+    assert planned(tree) == {("figure", "results/figures/fig01_stopping_histograms.png")}
