@@ -73,8 +73,8 @@ def table1(fit_ds, paper_rows, paper_a=0.03):
                     _num(g("a")), _num(g("a_lo")), _num(g("a_hi")), _num(g("V_min")), _num(g("V_min_lo")),
                     _num(g("V_min_hi")), "run" if r["run"] else "not run"])
 
-    note = (f"θ = 2°. Ours: 95% bootstrap CIs in brackets. The paper gives a = {paper_a} s⁻¹ and "
-            "V_min consistent with zero for all D; its a contradicts its own distances: with V_l = "
+    note = (f"θ = 2°. Ours: 95% bootstrap CIs in brackets. The paper takes a = {paper_a} s⁻¹ and "
+            "V_min ≈ 0 from D = 10.3 mm for every D; its a contradicts its own distances: with V_l = "
             "20.7 cm/s it implies (V_l − V_min)/a ≈ 690 cm of viscous travel, against ~15 cm "
             "measured. We fit a and V_min per D rather than copying them.")
     cells = []
