@@ -1,0 +1,91 @@
+"""The paper's figures (and two it lacks), one module per figure, each with one plot(...) -> Figure.
+
+Public: FIGURES (figure id -> module name), plot_function(fig_id), style(), save(fig, png, pdf).
+A plot function takes the datasets (cube, fit, traces, bed) and plain options, reads no files,
+and draws in the one style sheet of the repository, incline.mplstyle. Data are SI; axes show the
+paper's units (mm, cm, degree, cm/s, cm^-1). save() writes deterministic bytes atomically.
+"""
+import contextlib
+import datetime
+import importlib
+import os
+import tempfile
+from pathlib import Path
+
+import matplotlib
+import matplotlib.style
+
+STYLE_PATH = Path(__file__).with_name("incline.mplstyle")
+
+FIGURES = {
+    "fig01": "stopping_histograms",
+    "fig02": "alpha_vs_theta",
+    "fig03": "alpha_vs_theta",
+    "fig04": "median_vs_theta",
+    "fig05": "median_two_speeds",
+    "fig06": "distributions_vs_runup",
+    "fig07": "mean_vs_runup",
+    "fig08": "mean_vs_speed",
+    "fig09": "md_mean_vs_energy",
+    "fig10": "collision_spacing",
+    "fig11": "distance_vs_time",
+    "fig12": "velocity_vs_time",
+    "regime_map": "regime_map",
+    "bed": "bed_diagnostics",
+}
+
+
+def plot_function(fig_id):
+    """The plot(...) function that draws figure fig_id (a key of FIGURES)."""
+    return importlib.import_module(f"{__name__}.{FIGURES[fig_id]}").plot
+
+
+@contextlib.contextmanager
+def style():
+    """Apply the repository's style sheet (and only it) for the duration of the block."""
+    with matplotlib.rc_context():
+        matplotlib.style.use("default")
+        matplotlib.style.use(STYLE_PATH)
+        yield
+
+
+def _metadata(fmt):
+    # Without these the files carry the matplotlib version and the time of the run.
+    epoch = os.environ.get("SOURCE_DATE_EPOCH")
+    if fmt == "png":
+        return {"Software": None}
+    if fmt == "pdf":
+        date = (datetime.datetime.fromtimestamp(int(epoch), tz=datetime.timezone.utc)
+                if epoch else None)
+        return {"Creator": None, "Producer": None, "CreationDate": date}
+    if fmt == "svg":
+        date = (datetime.datetime.fromtimestamp(int(epoch), tz=datetime.timezone.utc).isoformat()
+                if epoch else None)
+        return {"Creator": None, "Date": date}
+    return None
+
+
+def _write_atomic(fig, path, fmt):
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            fig.savefig(handle, format=fmt, metadata=_metadata(fmt))
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(tmp)
+        raise
+
+
+def save(fig, path_png, path_pdf=None, path_svg=None):
+    """Write fig as PNG (and optionally PDF, SVG) with fixed dpi and metadata, atomically.
+
+    The same figure saved twice gives identical bytes. A PDF's CreationDate is SOURCE_DATE_EPOCH
+    when that is set, and absent otherwise.
+    """
+    with style():
+        for path, fmt in ((path_png, "png"), (path_pdf, "pdf"), (path_svg, "svg")):
+            if path is not None:
+                _write_atomic(fig, path, fmt)

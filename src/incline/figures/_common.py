@@ -1,0 +1,190 @@
+"""Shared pieces of the figure modules: the styled Figure factory, units, selections, fit curves.
+
+Data are SI (angles in degrees); these helpers turn them into the paper's units for the axes.
+"""
+import functools
+import math
+
+import numpy as np
+from matplotlib.figure import Figure
+
+from incline.figures import style
+from incline.launch import G
+
+MM = 1e3          # m -> mm
+CM = 1e2          # m -> cm, m/s -> cm/s, m-1 -> cm-1 (divide)
+STEEL_DENSITY = 7850.0
+
+# The paper's symbols per ball diameter (Figs. 4, 7, 8): nearest D (mm) -> (marker, filled).
+PAPER_MARKERS = {10.3: ("^", False), 7.1: ("o", False), 6.3: (">", False), 4.7: ("o", True),
+                 3.0: ("<", False), 2.0: ("D", False), 1.6: (">", False)}
+LINESTYLES = ["-", "--", "-.", ":"]
+PANEL_LETTERS = "abcdefghijklmnopqrstuvwxyz"
+# The paper writes alpha in cm-1, so its exp(-a D^3 sin^2 theta) is in cm-1 (an implicit prefactor).
+ALPHA_EXP_PREFACTOR = 100.0   # m-1
+
+
+def styled(plot):
+    """Run a plot function inside the repository's style, so its Figure is built in that style."""
+    @functools.wraps(plot)
+    def wrapper(*args, **kwargs):
+        with style():
+            return plot(*args, **kwargs)
+    return wrapper
+
+
+def new_figure(nrows=1, ncols=1, figsize=None, **subplot_kw):
+    """A Figure outside pyplot's registry (nothing global is kept) and its axes array."""
+    fig = Figure(figsize=figsize)
+    axes = fig.subplots(nrows, ncols, squeeze=False, **subplot_kw)
+    return fig, axes
+
+
+def values(da):
+    return np.asarray(da, dtype=np.float64)
+
+
+def scalar(ds, name, default=np.nan, **sel):
+    """A float from ds[name] at sel (nearest coordinates), NaN when the variable is absent."""
+    if name not in ds:
+        return float(default)
+    da = ds[name]
+    sel = {k: v for k, v in sel.items() if k in da.dims}
+    if sel:
+        da = da.sel(sel, method="nearest")
+    return float(np.asarray(da).reshape(-1)[0]) if da.size else float(default)
+
+
+def pick(ds, dim, value=None, index=0):
+    """The coordinate of ds along dim nearest to value (SI), or the index-th one."""
+    coord = values(ds[dim])
+    if value is None:
+        return float(coord[index])
+    return float(coord[np.argmin(np.abs(coord - value))])
+
+
+def nearest_values(ds, dim, wanted):
+    """Coordinates of ds along dim nearest to each wanted value (SI), without repeats, in order."""
+    coord = values(ds[dim])
+    chosen = []
+    for w in wanted:
+        c = float(coord[np.argmin(np.abs(coord - w))])
+        if c not in chosen:
+            chosen.append(c)
+    return chosen
+
+
+def yerr_from_ci(value, low, high, se=None):
+    """Asymmetric error bars from a CI; the SE where the CI is missing; 0 where both are."""
+    value, low, high = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (value, low, high))
+    lower, upper = value - low, high - value
+    if se is not None:
+        se = np.atleast_1d(np.asarray(se, dtype=float))
+        lower = np.where(np.isfinite(lower), lower, se)
+        upper = np.where(np.isfinite(upper), upper, se)
+    err = np.vstack([lower, upper])
+    return np.where(np.isfinite(err) & (err > 0), err, 0.0)
+
+
+def fit_var(fit, name, like):
+    """fit[name] as an array shaped like the variable `like`, NaN where the fit lacks it."""
+    if name in fit:
+        return values(fit[name])
+    return np.full(np.shape(like), np.nan)
+
+
+def point_errorbars(fit, prefix, scale, **sel):
+    """(value, yerr) of fit[prefix] with its CI (or SE) at the selection, scaled to paper units."""
+    sub = fit.sel(sel) if sel else fit
+    value = values(sub[prefix])
+    low = fit_var(sub, f"{prefix}_ci_low", value)
+    high = fit_var(sub, f"{prefix}_ci_high", value)
+    se = fit_var(sub, f"{prefix}_se", value)
+    return value * scale, yerr_from_ci(value, low, high, se) * scale
+
+
+def marker_for_D(D, index):
+    """The paper's marker for the nearest paper diameter, else one from a cycle."""
+    D_mm = D * MM
+    nearest = min(PAPER_MARKERS, key=lambda d: abs(d - D_mm))
+    if abs(nearest - D_mm) < 0.15:
+        return PAPER_MARKERS[nearest]
+    return ("osD^v<>"[index % 7], False)
+
+
+def marker_kw(marker, filled, color):
+    return dict(marker=marker, color=color, markeredgecolor=color,
+                markerfacecolor=color if filled else "white")
+
+
+def D_label(D):
+    return f"D = {D * MM:.3g} mm"
+
+
+def engine_title(cube, what):
+    engine = cube.attrs.get("engine", "")
+    bed = cube.attrs.get("bed", "")
+    if engine == "bds2d":
+        source = "2D stochastic model (bds2d)"
+    elif engine == "dem3d":
+        source = "3D soft-sphere DEM (dem3d)"
+    else:
+        source = engine or "simulation"
+    return f"{what}: {source}" + (f", bed {bed}" if bed else "")
+
+
+def alpha_linear(theta_deg, b, a_prime):
+    """The low-angle branch alpha = b - a' sin(theta), m-1."""
+    return b - a_prime * np.sin(np.radians(theta_deg))
+
+
+def alpha_exponential(theta_deg, a, D, prefactor=ALPHA_EXP_PREFACTOR):
+    """The high-angle branch alpha = exp(-a D^3 sin^2 theta), in cm-1 as the paper writes it; m-1."""
+    return prefactor * np.exp(-a * D**3 * np.sin(np.radians(theta_deg)) ** 2)
+
+
+def model_mean_distance(V, K, V_l, a, V_min):
+    """The phenomenological L~(V): constant deceleration K above V_l, viscous a below, trapped at V_min."""
+    V = np.asarray(V, dtype=float)
+    viscous = (np.minimum(V, V_l) - V_min) / a
+    constant = np.where(V > V_l, (V**2 - V_l**2) / (2 * K), 0.0)
+    return np.where(V >= V_min, viscous + constant, np.nan)
+
+
+def intercept_of_linear_part(K, V_l, a, V_min):
+    """j of L~ = V^2/2K + j above V_l (Eq. j of the paper)."""
+    return -V_l**2 / (2 * K) + (V_l - V_min) / a
+
+
+def launch_speed(Xi, theta_deg):
+    """V_i after rolling a run-up Xi down the smooth sheet (V^2 = 10/7 g X_i sin theta)."""
+    return np.sqrt(10.0 / 7.0 * G * np.asarray(Xi, dtype=float) * math.sin(math.radians(theta_deg)))
+
+
+def finite(*arrays):
+    mask = np.ones(np.shape(arrays[0]), dtype=bool)
+    for a in arrays:
+        mask &= np.isfinite(np.asarray(a, dtype=float))
+    return mask
+
+
+def no_data(ax, text="no finite data"):
+    ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", color="0.4")
+
+
+def fmt_pm(value, err, digits=2):
+    if not np.isfinite(value):
+        return "n/a"
+    if not np.isfinite(err):
+        return f"{value:.{digits}g}"
+    return f"{value:.{digits}g} ± {err:.1g}"
+
+
+def trapped_distances(cube, **sel):
+    """stop_distance (m) of the trapped balls at one point, and the count of the others."""
+    point = cube.sel(sel)
+    L = values(point["stop_distance"])
+    status = values(point["status"])
+    trapped = L[(status == 0) & np.isfinite(L)]
+    real = np.isfinite(status)
+    return trapped, int(np.sum(real & (status != 0)))

@@ -1,0 +1,82 @@
+"""Render every figure from the committed test data, and (re)write the baseline images on purpose.
+
+    python -m incline.figures.baselines tests/data tests/baseline [FIG_ID ...]
+
+CASES says which test files and options each figure id is drawn from (tests/data is made by
+tests/data/make_test_data.py). tests/figures/test_figures.py compares the same renderings with the
+baselines; run this command only when a figure is meant to change, and look at the new images.
+"""
+import sys
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import xarray as xr  # noqa: E402
+
+from incline.figures import FIGURES, plot_function, save  # noqa: E402
+
+TRACES = ["trace_Vi20", "trace_Vi30", "trace_Vi40"]
+REGIME_CAMPAIGNS = ["alpha", "alpha_bds2d", "median", "two_speeds", "runup", "speeds", "md_energy"]
+
+# figure id -> (kind, campaign or files, options), kind: "campaign", "traces", "fits" or "bed"
+CASES = {
+    "fig01": ("campaign", "histograms", {"bins": 30}),
+    "fig02": ("campaign", "alpha", {}),
+    "fig03": ("campaign", "alpha_bds2d", {}),
+    "fig04": ("campaign", "median", {}),
+    "fig05": ("campaign", "two_speeds", {}),
+    "fig06": ("campaign", "runup", {"bins": 30}),
+    "fig07": ("campaign", "runup", {}),
+    "fig08": ("campaign", "speeds", {}),
+    "fig09": ("campaign", "md_energy", {}),
+    "fig10": ("traces", TRACES, {}),
+    "fig11": ("traces", TRACES, {}),
+    "fig12": ("traces", TRACES, {}),
+    "regime_map": ("fits", REGIME_CAMPAIGNS, {}),
+    "bed": ("bed", "sand_patch", {}),
+}
+
+
+def inputs(fig_id, data_dir):
+    """The positional arguments of figure fig_id's plot(), loaded from data_dir, and its options."""
+    data_dir = Path(data_dir)
+    kind, source, options = CASES[fig_id]
+    if kind == "campaign":
+        args = (xr.load_dataset(data_dir / "cubes" / f"{source}.nc"),
+                xr.load_dataset(data_dir / "fits" / f"{source}.nc"))
+    elif kind == "traces":
+        args = ([xr.load_dataset(data_dir / "traces" / f"{name}.nc") for name in source],)
+    elif kind == "fits":
+        args = ({name: xr.load_dataset(data_dir / "fits" / f"{name}.nc") for name in source},)
+    else:
+        args = (xr.load_dataset(data_dir / "beds" / f"{source}.nc"),
+                xr.load_dataset(data_dir / "beds" / f"{source}_diagnostics.nc"))
+    return args, dict(options)
+
+
+def render(fig_id, data_dir):
+    """Figure fig_id drawn from the test data in data_dir."""
+    args, options = inputs(fig_id, data_dir)
+    return plot_function(fig_id)(*args, **options)
+
+
+def main(argv=None):
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if len(argv) < 2:
+        print(__doc__.strip().splitlines()[2].strip(), file=sys.stderr)
+        return 2
+    data_dir, out_dir, ids = Path(argv[0]), Path(argv[1]), argv[2:] or list(FIGURES)
+    unknown = [i for i in ids if i not in FIGURES]
+    if unknown:
+        print(f"unknown figure ids {unknown}; known: {list(FIGURES)}", file=sys.stderr)
+        return 2
+    for fig_id in ids:
+        save(render(fig_id, data_dir), out_dir / f"{fig_id}.png")
+        print(f"wrote {out_dir / f'{fig_id}.png'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,42 @@
+"""Fig. 10 (`fldist`): distance covered between successive collisions vs time, one panel per run.
+
+Long jumps early on collapse to a regular pattern of small bounces and rolling; the time after which
+bounces stay below a ball radius (the trace's small_bounce_time) is marked.
+"""
+import numpy as np
+
+from incline.figures._common import MM, new_figure, no_data, styled, values
+from incline.figures._traces import launch_label, run_title, small_bounce_time
+
+
+@styled
+def plot(traces, log=True):
+    """Δx between successive collisions (mm) vs the later collision's time (s), for each trace."""
+    traces = list(traces)
+    n = max(len(traces), 1)
+    fig, axes = new_figure(n, 1, figsize=(6.4, 2.0 + 1.6 * n), sharex=True)
+    for k, ax in enumerate(axes[:, 0]):
+        if k >= len(traces):
+            no_data(ax, "no traces")
+            continue
+        trace = traces[k]
+        t = values(trace["collision_time"])
+        x = values(trace["collision_x"])
+        order = np.argsort(t, kind="stable")
+        t, x = t[order], x[order]
+        dx = np.diff(x) * MM
+        shown = np.isfinite(dx) & (dx > 0 if log else np.isfinite(dx))
+        ax.plot(t[1:][shown], dx[shown], marker=".", ms=3, lw=0.5, color="C0", label="collisions")
+        if not shown.any():
+            no_data(ax, "fewer than two collisions")
+        t_sb = small_bounce_time(trace)
+        if np.isfinite(t_sb):
+            ax.axvline(t_sb, color="C1", ls="--", lw=1.0, label=f"small bounces from t = {t_sb:.2f} s")
+        if log and shown.any():
+            ax.set_yscale("log")
+        ax.set_ylabel("Δx (mm)")
+        ax.set_title(launch_label(trace, k), loc="left")
+        ax.legend(loc="upper right")
+    axes[-1, 0].set_xlabel("time t (s)")
+    fig.suptitle(run_title(traces, "Distance between successive collisions"))
+    return fig
