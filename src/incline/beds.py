@@ -6,8 +6,12 @@ above the base) and attrs length, width (the strip: x in [0, length), periodic i
 width), fraction (the achieved in-plane area fraction), seed and top_height (the height of the
 grain tops, where the smooth launch sheet lies; 0 for an empty bed).
 """
+import os
+import tempfile
+
 import numpy as np
 import xarray as xr
+from numba import njit
 
 
 def make_bed(x, y, r, z=None, length=None, width=None, seed=-1):
@@ -40,3 +44,281 @@ def make_bed(x, y, r, z=None, length=None, width=None, seed=-1):
     ds["z"].attrs["long_name"] = "grain centre height above the base"
     ds["r"].attrs["long_name"] = "grain radius"
     return ds
+
+
+# --- generation -------------------------------------------------------------------------------
+
+_MAX_FRACTION = 0.84
+# Contacts are relaxed with every radius grown by this share of the mean radius, so a relaxed state
+# (no inflated overlap left) keeps real gaps of at least half of it: no overlap even after rounding.
+_MARGIN = 1.0e-3
+_MAX_STEPS = 100_000
+
+
+def _check_positive(name, value):
+    value = float(value)
+    if not np.isfinite(value) or value <= 0:
+        raise ValueError(f"generate: {name} = {value!r} must be a positive finite number (m)")
+    return value
+
+
+def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0):
+    """A random, non-overlapping, non-crystalline monolayer of grains at the target area fraction.
+
+    The strip is x in [0, length] (open: every grain lies inside it) by y in [0, width) (periodic).
+    Radii are uniform in [r_min, r_max]; the grain count follows from the target fraction and the
+    radii drawn, and the last radius is adjusted so that the fraction hits the target (a
+    monodisperse bed instead takes the nearest whole number of grains). Random positions are
+    relaxed as soft disks at fixed fraction (FIRE with a cell list) until no two grains overlap,
+    periodic images included. Grains rest on the base (z = r), each lowered by a uniform draw from
+    [0, height_jitter]. Grains are ordered by x. Same arguments, same bed, bit for bit.
+    """
+    length = _check_positive("length", length)
+    width = _check_positive("width", width)
+    r_min = _check_positive("r_min", r_min)
+    r_max = _check_positive("r_max", r_max)
+    if r_min > r_max:
+        raise ValueError(f"generate: r_min = {r_min!r} exceeds r_max = {r_max!r} (need r_min <= r_max)")
+    if width < 4 * r_max:
+        raise ValueError(f"generate: width = {width!r} m is narrower than two of the largest grains"
+                         f" (need width >= 4 r_max = {4 * r_max!r} m)")
+    if length < 4 * r_max:
+        raise ValueError(f"generate: length = {length!r} m is shorter than two of the largest grains"
+                         f" (need length >= 4 r_max = {4 * r_max!r} m)")
+    fraction = float(fraction)
+    if not (0 < fraction <= _MAX_FRACTION):
+        raise ValueError(f"generate: fraction = {fraction!r} is outside (0, {_MAX_FRACTION}]"
+                         " (random disk packings jam near 0.84)")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"generate: seed = {seed!r} must be a non-negative integer")
+    height_jitter = float(height_jitter)
+    if not (0 <= height_jitter <= r_min):
+        raise ValueError(f"generate: height_jitter = {height_jitter!r} m is outside [0, r_min = {r_min!r}]"
+                         " (a grain's centre stays at or above the base)")
+
+    rng = np.random.default_rng(int(seed))
+    r = _radii(rng, length * width * fraction, r_min, r_max)
+    if r.size == 0:
+        raise ValueError(f"generate: fraction = {fraction!r} gives no grain on a {length} m x {width} m strip")
+    n = r.size
+    x = rng.uniform(r, length - r)
+    y = rng.uniform(0.0, width, n)
+    z = r - (rng.uniform(0.0, height_jitter, n) if height_jitter > 0 else 0.0)
+
+    # Relax in units of the mean radius, with grains in x order so that neighbours sit close in memory.
+    order = np.argsort(x, kind="stable")
+    x, y, r, z = x[order], y[order], r[order], z[order]
+    scale = float(np.mean(r))
+    xs, ys = x / scale, y / scale
+    status, steps, worst = _relax(xs, ys, r / scale + _MARGIN / 2, length / scale, width / scale,
+                                  _MARGIN / 2, _MAX_STEPS)
+    if status != 0:
+        raise RuntimeError(f"generate: relaxation left an overlap of {worst * scale:.3g} m after {steps}"
+                           f" steps at fraction = {fraction}: the packing is too close to jamming"
+                           " (random disk packings jam near 0.84; fractions above ~0.83 are slow)")
+    x, y = xs * scale, np.mod(ys * scale, width)
+    order = np.argsort(x, kind="stable")
+    return make_bed(x[order], y[order], r[order], z=z[order], length=length, width=width, seed=int(seed))
+
+
+def _radii(rng, area, r_min, r_max):
+    """Radii drawn uniformly until their disks cover `area`, the total adjusted to hit it exactly."""
+    if r_min == r_max:
+        return np.full(int(round(area / (np.pi * r_min**2))), r_min)
+    mean_area = np.pi * (r_min**2 + r_min * r_max + r_max**2) / 3
+    r = rng.uniform(r_min, r_max, int(1.1 * area / mean_area) + 16)
+    covered = np.cumsum(np.pi * r**2)
+    while covered[-1] < area:
+        r = np.concatenate([r, rng.uniform(r_min, r_max, r.size)])
+        covered = np.cumsum(np.pi * r**2)
+    n = int(np.searchsorted(covered, area))   # grains 0..n-1 cover less than area; grain n completes it
+    short = (area - (covered[n - 1] if n else 0.0)) / np.pi      # r**2 the last grain must supply
+    if short >= r_min**2:
+        r = r[:n + 1].copy()
+        r[n] = np.sqrt(short)
+        return r
+    # The remainder is smaller than the smallest grain: spread it over the last grains instead.
+    r = r[:n].copy()
+    room = r_max**2 - r[::-1]**2
+    filled = np.cumsum(room)
+    k = int(np.searchsorted(filled, short)) + 1
+    grow = room[:k].copy()
+    grow[-1] -= filled[k - 1] - short
+    r[n - k:] = np.sqrt(r[n - k:]**2 + grow[::-1])
+    return r
+
+
+@njit(cache=True)
+def _pair(i, j, x, y, r, width, fx, fy, acc):
+    ddx = x[j] - x[i]
+    ddy = y[j] - y[i]
+    if ddy > 0.5 * width:
+        ddy -= width
+    elif ddy < -0.5 * width:
+        ddy += width
+    reach = r[i] + r[j]
+    d2 = ddx * ddx + ddy * ddy
+    if d2 < reach * reach:
+        d = np.sqrt(d2)
+        h = reach - d
+        acc[0] += 0.5 * h * h
+        acc[1] = max(acc[1], h)
+        if d > 0:
+            ux = ddx / d
+            uy = ddy / d
+        else:
+            ux = 1.0
+            uy = 0.0
+        fx[i] -= h * ux
+        fy[i] -= h * uy
+        fx[j] += h * ux
+        fy[j] += h * uy
+
+
+@njit(cache=True)
+def _forces(x, y, r, length, width, cell, fx, fy):
+    """Harmonic soft-disk and wall forces through a cell list; returns (energy, largest overlap).
+
+    Each pair is visited once: a cell meets itself and four of its eight neighbours.
+    """
+    n = x.size
+    nx = max(1, int(length / cell))
+    ny = int(width / cell)
+    if ny < 3:
+        ny = 1
+    home = np.empty(n, np.int64)
+    start = np.zeros(nx * ny + 1, np.int64)
+    for i in range(n):
+        ix = min(max(int(x[i] / length * nx), 0), nx - 1)
+        iy = min(int((y[i] % width) / width * ny), ny - 1)
+        home[i] = ix * ny + iy
+        start[home[i] + 1] += 1
+    for c in range(nx * ny):
+        start[c + 1] += start[c]
+    fill = start[:-1].copy()
+    members = np.empty(n, np.int64)
+    for i in range(n):
+        members[fill[home[i]]] = i
+        fill[home[i]] += 1
+    acc = np.zeros(2)
+    for i in range(n):
+        fx[i] = 0.0
+        fy[i] = 0.0
+        h = r[i] - x[i]
+        if h > 0:
+            fx[i] += h
+            acc[0] += 0.5 * h * h
+            acc[1] = max(acc[1], h)
+        h = x[i] + r[i] - length
+        if h > 0:
+            fx[i] -= h
+            acc[0] += 0.5 * h * h
+            acc[1] = max(acc[1], h)
+    for ix in range(nx):
+        for iy in range(ny):
+            c = ix * ny + iy
+            for a in range(start[c], start[c + 1]):
+                i = members[a]
+                for b in range(a + 1, start[c + 1]):
+                    _pair(i, members[b], x, y, r, width, fx, fy, acc)
+                for k in range(4):
+                    if ny == 1:
+                        if k > 0:
+                            break
+                        jx, jy = ix + 1, 0
+                    elif k == 0:
+                        jx, jy = ix, (iy + 1) % ny
+                    else:
+                        jx, jy = ix + 1, (iy + k - 2) % ny
+                    if jx >= nx:
+                        continue
+                    d = jx * ny + jy
+                    for b in range(start[d], start[d + 1]):
+                        _pair(i, members[b], x, y, r, width, fx, fy, acc)
+    return acc[0], acc[1]
+
+
+@njit(cache=True)
+def _relax(x, y, r, length, width, tolerance, max_steps):
+    """FIRE (Bitzek et al., PRL 97, 170201) on unit-mass, unit-stiffness disks, in place.
+
+    Stops when no overlap exceeds `tolerance`; returns (status 0 done / 1 not converged, steps, overlap).
+    """
+    n = x.size
+    cell = 2.0 * r.max()
+    fx = np.zeros(n)
+    fy = np.zeros(n)
+    vx = np.zeros(n)
+    vy = np.zeros(n)
+    dt, dt_max, alpha, alpha0 = 0.1, 0.5, 0.1, 0.1
+    since_negative = 0
+    max_step = 0.1
+    energy, worst = _forces(x, y, r, length, width, cell, fx, fy)
+    for step in range(max_steps):
+        if worst <= tolerance:
+            return 0, step, worst
+        power = 0.0
+        vnorm = 0.0
+        fnorm = 0.0
+        for i in range(n):
+            power += fx[i] * vx[i] + fy[i] * vy[i]
+            vnorm += vx[i] * vx[i] + vy[i] * vy[i]
+            fnorm += fx[i] * fx[i] + fy[i] * fy[i]
+        if power > 0:
+            since_negative += 1
+            if since_negative > 5:
+                dt = min(dt * 1.1, dt_max)
+                alpha *= 0.99
+            mix = alpha * np.sqrt(vnorm / fnorm) if fnorm > 0 else 0.0
+            for i in range(n):
+                vx[i] = (1 - alpha) * vx[i] + mix * fx[i]
+                vy[i] = (1 - alpha) * vy[i] + mix * fy[i]
+        else:
+            since_negative = 0
+            dt *= 0.5
+            alpha = alpha0
+            for i in range(n):
+                vx[i] = 0.0
+                vy[i] = 0.0
+        # semi-implicit Euler, each displacement capped so that a step never jumps a neighbour
+        for i in range(n):
+            vx[i] += dt * fx[i]
+            vy[i] += dt * fy[i]
+            sx = dt * vx[i]
+            sy = dt * vy[i]
+            s = np.sqrt(sx * sx + sy * sy)
+            if s > max_step:
+                sx *= max_step / s
+                sy *= max_step / s
+            x[i] += sx
+            y[i] = (y[i] + sy) % width
+        energy, worst = _forces(x, y, r, length, width, cell, fx, fy)
+    return 1, max_steps, worst
+
+
+# --- files ------------------------------------------------------------------------------------
+
+def save(bed, path):
+    """Write a bed to netCDF4 (zlib), atomically: a temporary file in the same folder, then a rename."""
+    path = os.fspath(path)
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    handle, tmp = tempfile.mkstemp(prefix=".bed-", suffix=".nc.tmp", dir=folder)
+    os.close(handle)
+    try:
+        encoding = {name: {"zlib": True, "complevel": 4} for name in bed.data_vars}
+        bed.to_netcdf(tmp, format="NETCDF4", engine="netcdf4", encoding=encoding)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+
+
+def load(path):
+    """Read a bed written by save, fully into memory (the file is closed on return)."""
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise FileNotFoundError(f"beds.load: no bed file at {path!r}")
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return ds.load()
