@@ -1,0 +1,71 @@
+"""The friction model of Sec. IV.B: K, V_l, a, V_min recovered from synthetic L̃(V) with noise."""
+import numpy as np
+import pytest
+
+from incline import fit
+
+TRUTH = {"K": 0.5, "V_l": 0.2, "a": 1.0, "V_min": 0.03}   # SI; K > a V_l: friction drops at V_l
+V = np.linspace(0.05, 0.6, 24)
+NOISE = 0.005  # relative SE of each L̃
+
+
+def draw(seed, noise=NOISE):
+    L = fit.model_L(V, **TRUTH)
+    se = noise * L
+    return L + se * np.random.default_rng(seed).standard_normal(V.size), se
+
+
+def test_model_is_continuous_at_V_l():
+    eps = 1e-9
+    lo, hi = fit.model_L([TRUTH["V_l"] - eps, TRUTH["V_l"] + eps], **TRUTH)
+    assert hi == pytest.approx(lo, abs=1e-7)
+
+
+def test_parameters_recovered_within_5_percent():
+    """From 24 speeds with 0.5% noise, the paper's procedure recovers all four parameters within 5%."""
+    L, se = draw(1)
+    r = fit.phenomenological(V, L, se, n_boot=500, seed=0)
+    assert r.reason == ""
+    for name, value in TRUTH.items():
+        assert getattr(r, name) == pytest.approx(value, rel=0.05), name
+        lo, hi = getattr(r, name + "_ci")
+        assert lo < getattr(r, name) < hi, name
+    assert TRUTH["V_l"] <= r.linear_from <= TRUTH["V_l"] + np.diff(V)[0] + 1e-12
+
+
+def test_V_l_is_the_smaller_root():
+    """The intercept equation has two roots, V_l and 2K/a − V_l; the fit returns the smaller."""
+    L, se = draw(2)
+    r = fit.phenomenological(V, L, se, n_boot=100)
+    other = 2 * r.K / r.a - r.V_l
+    assert r.V_l < other
+    j = -r.V_l**2 / (2 * r.K) + (r.V_l - r.V_min) / r.a
+    assert j == pytest.approx(r.j, rel=1e-9)
+
+
+def test_unweighted_fit_without_se():
+    L, _ = draw(3, noise=0.002)
+    r = fit.phenomenological(V, L, None, n_boot=200)
+    assert r.K == pytest.approx(TRUTH["K"], rel=0.05) and np.isfinite(r.K_ci[0])
+
+
+def test_degenerate_phenomenological():
+    r = fit.phenomenological([0.1, 0.2], [0.1, 0.2], None)
+    assert np.isnan(r.K) and "too few" in r.reason
+    r = fit.phenomenological([0.1, 0.2, 0.3, 0.4], [0.1, 0.12, 0.15, 0.2], None)
+    assert np.isfinite(r.K) and np.isnan(r.V_l) and "only 4 speeds" in r.reason
+
+
+@pytest.mark.slow
+def test_phenomenological_ci_coverage():
+    """The bootstrap CIs of K and V_l cover the truth in about 95% of repeated draws (2% noise)."""
+    reps = 150
+    hits = {"K": 0, "V_l": 0}
+    for k in range(reps):
+        L, se = draw(200 + k, noise=0.02)
+        r = fit.phenomenological(V, L, se, n_boot=300, seed=k)
+        for name in hits:
+            lo, hi = getattr(r, name + "_ci")
+            hits[name] += lo <= TRUTH[name] <= hi
+    for name, h in hits.items():
+        assert 0.88 <= h / reps <= 0.995, name
