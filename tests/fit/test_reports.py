@@ -1,0 +1,124 @@
+"""Table I and the scorecard render, with a row per paper value, and verdicts that can fail."""
+import csv
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from incline import scorecard, tables
+
+PAPER = yaml.safe_load((Path(__file__).parents[2] / "config" / "paper_values.yaml").read_text())
+ROWS = PAPER["table1"]["rows"]
+
+
+def table1_fit(scale=1.0):
+    """A fit Dataset over D holding the paper's K and V_l times `scale` (a = 1 s-1, V_min = 0)."""
+    D = np.array([r["D_mm"] for r in ROWS]) * 1e-3
+    K = np.array([r["K_m_s2"] for r in ROWS]) * scale
+    V_l = np.array([r["V_l_cm_s"] for r in ROWS]) * 1e-2 * scale
+    data = {"K": K, "V_l": V_l, "a": np.ones(D.size), "V_min": np.zeros(D.size)}
+    ds = xr.Dataset(coords={"D": ("D", D, {"units": "m"}), "theta": [2.0], "Xi": [0.01, 0.05, 0.1]})
+    for name, v in data.items():
+        ds[name] = ("D", v)
+        ds[name + "_ci_low"] = ("D", v * 0.9 - 0.001)
+        ds[name + "_ci_high"] = ("D", v * 1.1 + 0.001)
+    ds["K_linear_from"] = ("D", V_l * 1.1)
+    ds["phenom_theta"] = ((), 2.0)
+    ds["L_mean"] = (("D", "theta", "Xi"), np.full((D.size, 1, 3), 0.15))
+    ds["V_i"] = (("D", "theta", "Xi"), np.tile([0.1, 0.2, 0.3], (D.size, 1, 1)))
+    return ds
+
+
+def test_table1_beside_the_paper():
+    out = tables.table1(table1_fit(), ROWS)
+    assert set(out) == {"csv", "md", "tex"}
+    rows = list(csv.DictReader(io.StringIO(out["csv"])))
+    assert len(rows) == len(ROWS)
+    for ours, paper in zip(rows, ROWS):
+        assert float(ours["K_m_s2"]) == pytest.approx(paper["K_m_s2"], rel=1e-2)
+        assert float(ours["V_l_cm_s"]) == pytest.approx(paper["V_l_cm_s"], rel=1e-2)
+        assert float(ours["K_paper_m_s2"]) == pytest.approx(paper["K_m_s2"], rel=1e-2)
+    assert sum(line.startswith("| ") for line in out["md"].splitlines()) == len(ROWS) + 1
+    assert "690 cm" in out["md"] and r"\begin{tabular}" in out["tex"]
+
+
+def test_table1_not_run():
+    out = tables.table1(None, ROWS)
+    assert out["md"].count("not run") == 4 * len(ROWS)
+    assert all(r["status"] == "not run" for r in csv.DictReader(io.StringIO(out["csv"])))
+
+
+def expected_ids():
+    """One scorecard row id per number or claim of paper_values.yaml."""
+    ids = [f"setup.{k}" for k in PAPER["setup"]]
+    ids += [f"fig01.alpha.theta{e['theta_deg']:g}" for e in PAPER["histograms"]["alpha_per_cm"]]
+    ids += [f"fig01.peak.theta{e['theta_deg']:g}" for e in PAPER["histograms"]["alpha_per_cm"]]
+    ids += [f"fig02.theta_T.D{e['D_mm']:g}" for e in PAPER["transition"]["theta_T_deg"]]
+    ids += [f"fig04.theta_AB.D{e['D_mm']:g}" for e in PAPER["transition"]["theta_AB_deg"]]
+    ids += ["fig02.linear_below", "fig02.exponential_above", "fig05.theta_T_independent_of_Vi",
+            "energy.travel_before_trapping", "table1.a", "table1.V_min", "table1.max_viscous_deceleration",
+            "table1.example.deceleration", "table1.example.until", "traces.rolling_onset_speed",
+            "fig06.narrow", "fig06.shifting", "fig09.linear_at_high_energy", "traces.long_jumps_then_rolling",
+            "traces.threshold_independent_of_Vi", "energy.fantasmitas_Xi_cm", "md.start_speeds_cm_s"]
+    ids += [f"energy.threshold.D{e['D_mm']:g}.theta{e['theta_deg']:g}"
+            for e in PAPER["energy"]["trapping_speed_threshold_cm_s"]]
+    ids += [f"fig07.linear_from.D{e['D_mm']:g}" for e in PAPER["energy"]["linear_L_vs_Xi_above_cm"]]
+    ids += [f"table1.{p}.D{r['D_mm']:g}" for r in ROWS for p in ("K", "V_l")]
+    return ids
+
+
+def test_scorecard_has_a_row_per_paper_value_and_not_run_when_missing():
+    md, record = scorecard.build({}, [], PAPER)
+    got = {r["id"]: r for r in record["rows"]}
+    for rid in expected_ids():
+        assert rid in got, rid
+    for r in record["rows"]:
+        assert r["status"] in ("not run", "input", "n/a"), r["id"]
+    assert "690 cm" in md and "0.03" in md
+    assert record["paper_inconsistency"] == scorecard.PAPER_A_NOTE
+    json.dumps(record)
+    assert md.count("| not run |") == sum(r["status"] == "not run" for r in record["rows"])
+
+
+def test_scorecard_verdicts_follow_the_tolerance():
+    """Table I at the paper's values passes; 50% off (beyond the stated 30%) fails."""
+    _, good = scorecard.build({"fig08": table1_fit(1.0)}, [], PAPER)
+    _, bad = scorecard.build({"fig08": table1_fit(1.5)}, [], PAPER)
+    for rec, want in ((good, "pass"), (bad, "fail")):
+        rows = {r["id"]: r for r in rec["rows"]}
+        for r in ROWS:
+            assert rows[f"table1.K.D{r['D_mm']:g}"]["status"] == want
+            assert rows[f"table1.V_l.D{r['D_mm']:g}"]["status"] == want
+        assert rows["table1.a"]["status"] == "n/a"
+    rows = {r["id"]: r for r in good["rows"]}
+    assert rows["table1.K.D2"]["ci"] is not None
+    assert rows["fig01.alpha.theta3.5"]["status"] == "not run"
+
+
+def trace(v0, onset_speed, t_sb):
+    """A trace decelerating linearly from v0, with jumps of 10 mm then 1 mm, rolling from t_sb."""
+    t = np.linspace(0, 2.0, 201)
+    vx = np.interp(t, [0, t_sb, 2.0], [v0, onset_speed, 0.0])
+    cx = np.r_[np.arange(5) * 0.01, 0.04 + np.arange(1, 30) * 0.001]
+    return xr.Dataset({"vx": ("time", vx), "x": ("time", np.cumsum(vx) * 0.01),
+                       "collision_time": ("collision", np.linspace(0, 1.5, cx.size)),
+                       "collision_x": ("collision", cx)},
+                      coords={"time": t}, attrs={"small_bounce_time": t_sb})
+
+
+def test_scorecard_traces():
+    good = [trace(0.2, 0.07, 0.5), trace(0.3, 0.075, 0.6), trace(0.4, 0.072, 0.7)]
+    _, rec = scorecard.build({}, good, PAPER)
+    rows = {r["id"]: r for r in rec["rows"]}
+    assert rows["traces.rolling_onset_speed"]["ours"] == pytest.approx(7.23, abs=0.05)
+    for rid in ("traces.rolling_onset_speed", "traces.threshold_independent_of_Vi",
+                "traces.long_jumps_then_rolling", "traces.onset_later_for_faster"):
+        assert rows[rid]["status"] == "pass", rid
+    spread = [trace(0.2, 0.02, 0.5), trace(0.4, 0.12, 0.4)]
+    rows = {r["id"]: r for r in scorecard.build({}, spread, PAPER)[1]["rows"]}
+    assert rows["traces.threshold_independent_of_Vi"]["status"] == "fail"
+    assert rows["traces.onset_later_for_faster"]["status"] == "fail"
