@@ -109,6 +109,7 @@ def fit_campaign(cube, settings=None):
     n_boot = int(s["n_boot"])
 
     status = cube["status"].transpose("D", "theta", "Xi", "ball").values.astype(np.float64)
+    status[status < 0] = np.nan  # an undecoded _FillValue (-1) is padding too
     L = cube["stop_distance"].transpose("D", "theta", "Xi", "ball").values.astype(np.float64)
     air = cube["airborne_fraction"].transpose("D", "theta", "Xi", "ball").values.astype(np.float64)
     shape = (nD, nT, nX)
