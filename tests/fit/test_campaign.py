@@ -102,3 +102,11 @@ def test_all_escaped_point_has_nan_alpha_with_reason(cube):
 def test_unknown_setting_is_an_error(cube):
     with pytest.raises(ValueError, match="L_zero"):
         fit.fit_campaign(cube, {"L_zero": 0.0})
+
+
+def test_shared_viscous_parameters(cube):
+    """phenom_viscous='shared' holds a and V_min of the largest D for every D, as the paper does."""
+    ds = fit.fit_campaign(cube, {"n_boot": 50, "phenom_viscous": "shared"})
+    assert float(ds["a"][0]) == pytest.approx(float(ds["a"][-1]))
+    assert (ds["phenom_viscous_from"] == ds["D"][-1]).all()
+    assert np.allclose(ds["K"], PHENOM["K"], rtol=0.15)

@@ -69,3 +69,15 @@ def test_phenomenological_ci_coverage():
             hits[name] += lo <= TRUTH[name] <= hi
     for name, h in hits.items():
         assert 0.88 <= h / reps <= 0.995, name
+
+
+def test_fixed_viscous_parameters_as_in_the_paper():
+    """With a and V_min held (the paper's D = 10.3 mm values for every D), K and V_l are still
+    recovered within 5% even when no speed lies on the viscous part."""
+    V_hi = np.linspace(0.25, 0.6, 10)
+    L = fit.model_L(V_hi, **TRUTH)
+    se = NOISE * L
+    L = L + se * np.random.default_rng(7).standard_normal(V_hi.size)
+    r = fit.phenomenological(V_hi, L, se, n_boot=200, a=TRUTH["a"], V_min=TRUTH["V_min"])
+    assert r.K == pytest.approx(TRUTH["K"], rel=0.05) and r.V_l == pytest.approx(TRUTH["V_l"], rel=0.05)
+    assert r.a == TRUTH["a"] and np.isnan(r.a_ci[0]) and r.n_curved == 0

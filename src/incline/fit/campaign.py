@@ -22,6 +22,8 @@ DEFAULTS = {
     "min_Xi": 3,             # fewest X_i values for the phenomenological fit
     "phenom_theta": 2.0,     # degree: the θ of the friction-model fit when the campaign has several
     "phenom_theta_tol": 0.25,  # degree: how far the nearest θ may be from phenom_theta
+    "phenom_viscous": "auto",  # a, V_min: "per_D", "shared" (from the largest D with a physical fit,
+                               # the paper's procedure) or "auto" (per D, shared where per D fails)
     "theta_T_ci": "balls",   # "balls" (α bootstrap replicates) or "parametric" (α ± SE)
     "trapped_A": TRAPPED_A,  # regime thresholds, see regimes.classify_regime
     "airborne_C": AIRBORNE_C,
@@ -71,6 +73,7 @@ _UNITS = {
     "K_linear_from": ("m s-1", "lowest launch speed of the linear range of L_mean vs V_i^2"),
     "phenom_j": ("m", "intercept j of the linear part of L_mean vs V_i^2"),
     "phenom_theta": ("degree", "theta of the phenomenological fit"),
+    "phenom_viscous_from": ("m", "D whose fit gave a and V_min (the D itself unless shared)"),
 }
 for _p in ("K", "V_l", "a", "V_min"):
     _UNITS[f"{_p}_ci_low"] = (_UNITS[_p][0], f"{_p}, 2.5% bootstrap percentile")
@@ -93,8 +96,10 @@ def fit_campaign(cube, settings=None):
 
     settings: plain dict, keys (defaults in DEFAULTS):
       L0 ("auto" or m), n_boot (200), seed (0), min_events (5), min_theta (3), min_Xi (3),
-      phenom_theta (2.0 degree) and phenom_theta_tol (0.25 degree), theta_T_ci ("balls" or
-      "parametric"), trapped_A (0.5), airborne_C (0.5).
+      phenom_theta (2.0 degree) and phenom_theta_tol (0.25 degree), phenom_viscous ("auto",
+      "per_D" or "shared"), theta_T_ci ("balls" or "parametric"), trapped_A (0.5), airborne_C (0.5).
+    A per-D friction fit is physical when K > 0, a > 0 and V_l is a real root; "auto" refits the
+    others with a and V_min of the largest physical D.
     Across-θ fits run per (D, Xi) when the campaign has ≥ min_theta angles; the friction model per D
     when it has ≥ min_Xi run-ups. Their variables are always present, NaN with a reason otherwise.
     Reasons for NaNs are in attrs `reason_<var>`, one line per point.
@@ -223,6 +228,12 @@ def _across_theta(ds, s, boots, reasons):
     ds["alpha_n_high"] = (("D", "Xi"), n_high)
 
 
+def _physical(ph):
+    # V_min's sign is not tested: a constant offset of L̃ (the ~D travelled before any trapping)
+    # shifts V_min below zero without making the viscous branch any less real
+    return bool(ph.K > 0 and ph.a > 0 and np.isfinite(ph.V_l))
+
+
 def _across_speed(ds, s, reasons):
     Ds, thetas, Xis = ds["D"].values, ds["theta"].values, ds["Xi"].values
     names = ["K", "V_l", "a", "V_min"]
@@ -236,23 +247,46 @@ def _across_speed(ds, s, reasons):
     reasons["K"] = []
     t = int(np.argmin(np.abs(thetas - float(s["phenom_theta"])))) if thetas.size > 1 else 0
     theta_used = float(thetas[t])
+    mode = s["phenom_viscous"]
+    if mode not in ("auto", "per_D", "shared"):
+        raise ValueError(f"phenom_viscous must be 'auto', 'per_D' or 'shared', got {mode!r}")
+    res["phenom_viscous_from"] = np.full(Ds.size, np.nan)
+    n_boot = max(int(s["n_boot"]), 200)
+    fits, notes = {}, {}
     for i, D in enumerate(Ds):
         where = _label(D=D)
         if Xis.size < int(s["min_Xi"]):
-            reasons["K"].append(f"{where}: the campaign has {Xis.size} X_i value(s) (< {s['min_Xi']}): "
-                                "no friction-model fit")
+            notes[i] = (f"{where}: the campaign has {Xis.size} X_i value(s) (< {s['min_Xi']}): "
+                        "no friction-model fit")
             continue
         if thetas.size > 1 and abs(theta_used - float(s["phenom_theta"])) > float(s["phenom_theta_tol"]):
-            reasons["K"].append(f"{where}: no θ within {s['phenom_theta_tol']}° of {s['phenom_theta']}°")
+            notes[i] = f"{where}: no θ within {s['phenom_theta_tol']}° of {s['phenom_theta']}°"
             continue
-        ph = phenomenological(ds["V_i"].values[i, t], ds["L_mean"].values[i, t], ds["L_mean_se"].values[i, t],
-                              n_boot=max(int(s["n_boot"]), 200), seed=_point_seed(s["seed"], (i, 1 << 21)))
+        args = (ds["V_i"].values[i, t], ds["L_mean"].values[i, t], ds["L_mean_se"].values[i, t])
+        fits[i] = (args, phenomenological(*args, n_boot=n_boot, seed=_point_seed(s["seed"], (i, 1 << 21))))
+        res["phenom_viscous_from"][i] = D
+    physical = [i for i, (_, ph) in fits.items() if _physical(ph)]
+    if mode != "per_D" and physical:
+        donor = max(physical, key=lambda i: Ds[i])
+        a_d, Vmin_d = fits[donor][1].a, fits[donor][1].V_min
+        for i, (args, ph) in list(fits.items()):
+            if i == donor or (mode == "auto" and i in physical):
+                continue
+            shared = phenomenological(*args, n_boot=n_boot, seed=_point_seed(s["seed"], (i, 1 << 22)),
+                                      a=a_d, V_min=Vmin_d)
+            fits[i] = (args, shared)
+            res["phenom_viscous_from"][i] = Ds[donor]
+            notes[i] = (f"{_label(D=Ds[i])}: a, V_min held at those of D={Ds[donor]:.6g} (paper's procedure)"
+                        + (f"; per-D fit was not physical ({ph.reason or 'a ≤ 0 or V_min < 0'})"
+                           if mode == "auto" else "") + (f"; {shared.reason}" if shared.reason else ""))
+    for i, (_, ph) in fits.items():
         for n in names:
             res[n][i] = getattr(ph, n)
             res[f"{n}_ci_low"][i], res[f"{n}_ci_high"][i] = getattr(ph, f"{n}_ci")
         res["K_linear_from"][i], res["phenom_j"][i] = ph.linear_from, ph.j
-        if ph.reason:
-            reasons["K"].append(f"{where}: {ph.reason}")
+        if ph.reason and i not in notes:
+            notes[i] = f"{_label(D=Ds[i])}: {ph.reason}"
+    reasons["K"] = [notes[i] for i in sorted(notes)]
     for n, arr in res.items():
         ds[n] = (("D",), arr)
     ds["phenom_theta"] = ((), theta_used)

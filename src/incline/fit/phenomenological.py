@@ -58,18 +58,23 @@ def _params(j, slope_lin, c0, c1):
         q = V_min / a + j
         disc = (K / a) ** 2 - 2.0 * K * q
         V_l = 2.0 * K * q / (K / a + np.sqrt(disc))
-        bad = ~((disc >= 0) & (K > 0) & (a > 0))
+        bad = ~((disc >= 0) & (K > 0) & (a > 0) & (V_l > 0))  # a negative root is no crossover
     return K, a, V_min, np.where(bad, np.nan, V_l)
 
 
-def _fit_rows(V, w, Y, min_linear, min_curved):
+def _fit_rows(V, w, Y, min_linear, min_curved, fixed=None):
+    """Best split per row of Y; `fixed` = (c0, c1) holds the viscous line instead of fitting it."""
     n = V.size
-    ks = list(range(min_curved, n - min_linear + 1))
+    ks = list(range(0 if fixed else min_curved, n - min_linear + 1))
     R = Y.shape[0]
     sse = np.empty((len(ks), R))
     coef = np.empty((len(ks), 4, R))
     for i, k in enumerate(ks):
-        c0, c1, s_cur = _wls(V[:k], w[:k], Y[:, :k])
+        if fixed is None:
+            c0, c1, s_cur = _wls(V[:k], w[:k], Y[:, :k])
+        else:
+            c0, c1 = np.full(R, fixed[0]), np.full(R, fixed[1])
+            s_cur = (w[:k] * (Y[:, :k] - (fixed[0] + fixed[1] * V[:k])) ** 2).sum(axis=1)
         j, sl, s_lin = _wls(V[k:] ** 2, w[k:], Y[:, k:])
         sse[i] = s_cur + s_lin
         coef[i] = (j, sl, c0, c1)
@@ -92,14 +97,23 @@ def _nan_phenom(reason, K=np.nan, j=np.nan, linear_from=np.nan, n_linear=0):
 
 
 def phenomenological(V, L_mean, L_se=None, *, n_boot=1000, seed=0, min_linear=MIN_LINEAR,
-                     min_curved=MIN_CURVED):
+                     min_curved=MIN_CURVED, a=None, V_min=None):
     """Fit K, V_l, a, V_min (SI) to mean stopping distances L̃ (m) at launch speeds V (m/s).
 
     L_se: standard errors of L̃ (m), used as weights 1/SE² and for the parametric bootstrap
       (n_boot replicates of L̃ ± SE, split re-chosen in each) that gives every 95% CI. Without
       usable SEs the weights are uniform and the bootstrap noise is the fit's residual scatter.
     With fewer than min_linear + min_curved points only K is fitted, from all points as a V² line.
+    a, V_min: if both are given they are held fixed (the paper takes them from D = 10.3 mm for every
+      D); only K and j are fitted, the split may leave no point on the viscous part, V_l follows
+      from the root, and a_ci, V_min_ci are NaN.
     """
+    fixed = None
+    if a is not None and V_min is not None:
+        if not (np.isfinite(a) and a > 0 and np.isfinite(V_min)):
+            return _nan_phenom(f"fixed viscous parameters unusable (a = {a}, V_min = {V_min})")
+        fixed = (-V_min / a, 1.0 / a)
+        min_curved = 0
     V = np.asarray(V, dtype=np.float64).ravel()
     L = np.asarray(L_mean, dtype=np.float64).ravel()
     se = np.full(V.shape, np.nan) if L_se is None else np.asarray(L_se, dtype=np.float64).ravel()
@@ -119,7 +133,7 @@ def phenomenological(V, L_mean, L_se=None, *, n_boot=1000, seed=0, min_linear=MI
         return _nan_phenom(f"only {n} speeds: K from a single V² line; a, V_min, V_l need "
                            f"{min_linear + min_curved}", K, float(j[0]), float(V[0]), n)
 
-    k, j, sl, c0, c1, sse = _fit_rows(V, w, L[None, :], min_linear, min_curved)
+    k, j, sl, c0, c1, sse = _fit_rows(V, w, L[None, :], min_linear, min_curved, fixed)
     K, a, V_min, V_l = (float(x[0]) for x in _params(j, sl, c0, c1))
     k = int(k[0])
 
@@ -129,13 +143,14 @@ def phenomenological(V, L_mean, L_se=None, *, n_boot=1000, seed=0, min_linear=MI
     else:
         sig = np.full(n, np.sqrt(sse[0] / max(n - 4, 1)))
     Y = L + sig * rng.standard_normal((int(n_boot), n))
-    _, bj, bsl, bc0, bc1, _ = _fit_rows(V, w, Y, min_linear, min_curved)
+    _, bj, bsl, bc0, bc1, _ = _fit_rows(V, w, Y, min_linear, min_curved, fixed)
     bK, ba, bVmin, bVl = _params(bj, bsl, bc0, bc1)
 
     reason = ""
     if not np.isfinite(V_l):
-        reason = "the V² line and the viscous line do not cross (no real root for V_l)"
+        reason = "the V² line and the viscous line do not cross at a positive V (no root for V_l)"
     elif not (K > 0 and a > 0):
         reason = "non-physical slopes (K ≤ 0 or a ≤ 0)"
-    return PhenomFit(K, _ci(bK), V_l, _ci(bVl), a, _ci(ba), V_min, _ci(bVmin), float(j[0]),
-                     float(V[k]), n - k, k, reason)
+    a_ci, V_min_ci = ((np.nan, np.nan), (np.nan, np.nan)) if fixed else (_ci(ba), _ci(bVmin))
+    return PhenomFit(K, _ci(bK), V_l, _ci(bVl), a, a_ci, V_min, V_min_ci, float(j[0]),
+                     float(V[k]) if k < n else np.nan, n - k, k, reason)
