@@ -18,7 +18,7 @@ import numpy as np
 import xarray as xr
 from scipy import spatial
 
-from incline.beds import make_bed
+from incline.beds import generate
 from incline.launch import runup_from_speed, speed_from_runup
 from incline.records import STATUS_ATTRS
 
@@ -34,7 +34,7 @@ CAMPAIGNS = {
     "alpha_bds2d": dict(engine="bds2d", bed="sand", D=[2.0], theta=[2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0],
                         Xi=[0.2], n=150),
     "median": dict(engine="dem3d", bed="sand", D=[1.6, 3.0, 10.3],
-                   theta=[1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5], Xi=[0.2], n=100),
+                   theta=[1.0, 1.5, 2.0, 2.25, 2.5, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5], Xi=[0.2], n=100),
     "two_speeds": dict(engine="dem3d", bed="sand", D=[3.0], theta=list(np.round(np.linspace(2.7, 6.0, 10), 2)),
                        Xi=[0.3, 20.0], n=100),
     "runup": dict(engine="dem3d", bed="sand", D=[4.7, 10.3], theta=[2.0],
@@ -205,22 +205,9 @@ def make_trace(rng, V0, D=5 * MM, theta=1.0, grain=1 * MM, K=1.0, V_l=0.07, a=4.
 
 
 # ---------------------------------------------------------------- a bed patch and its diagnostics
-def make_patch(rng, length=8 * MM, width=4 * MM, r_min=0.20 * MM, r_max=0.25 * MM, fraction=0.80):
-    mean_area = math.pi * (r_max**3 - r_min**3) / (3 * (r_max - r_min))
-    n = int(round(fraction * length * width / mean_area))
-    r = rng.uniform(r_min, r_max, n)
-    pos = rng.random((n, 2)) * [length, width]
-    box = np.array([length, width])
-    for _ in range(4000):   # soft-disk relaxation at fixed fraction: push overlapping pairs apart
-        d = pos[:, None, :] - pos[None, :, :]
-        d -= box * np.round(d / box)
-        dist = np.sqrt(np.sum(d**2, axis=-1)) + np.eye(n)
-        overlap = np.maximum(r[:, None] + r[None, :] - dist, 0.0)
-        np.fill_diagonal(overlap, 0.0)
-        if overlap.max() < 1e-4 * r_min:
-            break
-        pos = np.mod(pos + 0.5 * np.sum((overlap / dist)[..., None] * d, axis=1), box)
-    return make_bed(pos[:, 0], pos[:, 1], r, length=length, width=width, seed=SEED)
+def make_patch(length=8 * MM, width=4 * MM, r_min=0.20 * MM, r_max=0.25 * MM, fraction=0.80):
+    """A small sand-like patch from the project's own bed generator."""
+    return generate(length, width, r_min, r_max, fraction, seed=SEED)
 
 
 def simple_diagnostics(bed):
@@ -307,8 +294,7 @@ def main(out=Path("tests/data")):
     rng = np.random.default_rng(np.random.SeedSequence(SEED, spawn_key=(100,)))
     for V0 in (0.20, 0.30, 0.40):
         write(make_trace(rng, V0), out / "traces" / f"trace_Vi{V0 * 100:.0f}.nc")
-    rng = np.random.default_rng(np.random.SeedSequence(SEED, spawn_key=(200,)))
-    bed = make_patch(rng)
+    bed = make_patch()
     write(bed, out / "beds" / "sand_patch.nc")
     write(diagnose(bed), out / "beds" / "sand_patch_diagnostics.nc")
     total = sum(p.stat().st_size for p in out.rglob("*.nc"))

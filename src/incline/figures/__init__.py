@@ -79,13 +79,23 @@ def _write_atomic(fig, path, fmt):
         raise
 
 
+def _freeze_layout(fig):
+    # Constrained layout runs again at every draw, starting from the last one's positions, so two
+    # saves of one figure can differ by a pixel. Lay out once, then keep those positions.
+    if fig.get_layout_engine() is not None:
+        fig.draw_without_rendering()
+        fig.set_layout_engine("none")
+
+
 def save(fig, path_png, path_pdf=None, path_svg=None):
     """Write fig as PNG (and optionally PDF, SVG) with fixed dpi and metadata, atomically.
 
-    The same figure saved twice gives identical bytes. A PDF's CreationDate is SOURCE_DATE_EPOCH
+    The same figure saved twice gives identical bytes: the layout is computed once, on the first
+    save, and then kept. A PDF's CreationDate is SOURCE_DATE_EPOCH
     when that is set, and absent otherwise.
     """
     with style():
+        _freeze_layout(fig)
         for path, fmt in ((path_png, "png"), (path_pdf, "pdf"), (path_svg, "svg")):
             if path is not None:
                 _write_atomic(fig, path, fmt)

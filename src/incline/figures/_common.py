@@ -15,13 +15,18 @@ MM = 1e3          # m -> mm
 CM = 1e2          # m -> cm, m/s -> cm/s, m-1 -> cm-1 (divide)
 STEEL_DENSITY = 7850.0
 
-# The paper's symbols per ball diameter (Figs. 4, 7, 8): nearest D (mm) -> (marker, filled).
+# The paper's symbols per ball diameter (Figs. 7, 8; Fig. 4 has its own): D (mm) -> (marker, filled).
+FIG4_MARKERS = {10.3: ("D", False), 3.0: ("o", False), 1.6: (">", False)}
 PAPER_MARKERS = {10.3: ("^", False), 7.1: ("o", False), 6.3: (">", False), 4.7: ("o", True),
                  3.0: ("<", False), 2.0: ("D", False), 1.6: (">", False)}
 LINESTYLES = ["-", "--", "-.", ":"]
 PANEL_LETTERS = "abcdefghijklmnopqrstuvwxyz"
 # The paper writes alpha in cm-1, so its exp(-a D^3 sin^2 theta) is in cm-1 (an implicit prefactor).
 ALPHA_EXP_PREFACTOR = 100.0   # m-1
+
+# Paper symbols in axis labels and legends (mathtext, drawn with the style's DejaVu fonts)
+XI, VI, LSTAR, LMEAN = "$X_i$", "$V_i$", "$L^*$", r"$\tilde{L}$"
+THETA_T, V_L, V_MIN, L_0 = r"$\theta_T$", "$V_l$", r"$V_{\min}$", "$L_0$"
 
 
 def styled(plot):
@@ -103,12 +108,12 @@ def point_errorbars(fit, prefix, scale, **sel):
     return value * scale, yerr_from_ci(value, low, high, se) * scale
 
 
-def marker_for_D(D, index):
+def marker_for_D(D, index, table=PAPER_MARKERS):
     """The paper's marker for the nearest paper diameter, else one from a cycle."""
     D_mm = D * MM
-    nearest = min(PAPER_MARKERS, key=lambda d: abs(d - D_mm))
+    nearest = min(table, key=lambda d: abs(d - D_mm))
     if abs(nearest - D_mm) < 0.15:
-        return PAPER_MARKERS[nearest]
+        return table[nearest]
     return ("osD^v<>"[index % 7], False)
 
 
@@ -122,15 +127,34 @@ def D_label(D):
 
 
 def engine_title(cube, what):
+    """Two lines: what the figure shows, then where the data come from (engine, bed, campaign)."""
     engine = cube.attrs.get("engine", "")
     bed = cube.attrs.get("bed", "")
+    campaign = cube.attrs.get("campaign", "")
     if engine == "bds2d":
         source = "2D stochastic model (bds2d)"
     elif engine == "dem3d":
         source = "3D soft-sphere DEM (dem3d)"
     else:
         source = engine or "simulation"
-    return f"{what}: {source}" + (f", bed {bed}" if bed else "")
+    return (f"{what}\n{source}" + (f", bed {bed}" if bed else "")
+            + (f", campaign {campaign}" if campaign else ""))
+
+
+def mark_theta_T(ax, fit, color, row=0, **sel):
+    """θ_T as a triangle on the θ axis with its CI as a horizontal bar; a dotted line across."""
+    theta_T = scalar(fit, "theta_T", **sel)
+    if not np.isfinite(theta_T):
+        return None, theta_T
+    low = scalar(fit, "theta_T_ci_low", **sel)
+    high = scalar(fit, "theta_T_ci_high", **sel)
+    ax.axvline(theta_T, color=color, ls=":", lw=0.9)
+    has_ci = np.isfinite(low) and np.isfinite(high)
+    xerr = [[max(theta_T - low, 0.0)], [max(high - theta_T, 0.0)]] if has_ci else None
+    text = f"{THETA_T} = {theta_T:.2f}°" + (f" [{low:.2f}, {high:.2f}]" if has_ci else "")
+    handle = ax.errorbar([theta_T], [0.03 + 0.035 * row], xerr=xerr, marker="v", color=color, ls="none", capsize=3,
+                         transform=ax.get_xaxis_transform(), clip_on=False, label=text)
+    return handle, theta_T
 
 
 def alpha_linear(theta_deg, b, a_prime):
@@ -170,6 +194,11 @@ def finite(*arrays):
 
 def no_data(ax, text="no finite data"):
     ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", color="0.4")
+
+
+def labelled(handles):
+    """The handles that carry a label (for an explicitly ordered legend)."""
+    return [h for h in handles if h is not None and not str(h.get_label()).startswith("_")]
 
 
 def fmt_pm(value, err, digits=2):

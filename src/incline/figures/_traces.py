@@ -8,7 +8,7 @@ def launch_label(trace, k):
     V = trace.attrs.get("V_i", np.nan)
     if not np.isfinite(V) and "vx" in trace and trace.sizes.get("time", 0):
         V = float(values(trace["vx"])[0])
-    speed = f"v_i = {V * CM:.0f} cm/s" if np.isfinite(V) else "v_i unknown"
+    speed = f"$v_i$ = {V * CM:.0f} cm/s" if np.isfinite(V) else "$v_i$ unknown"
     return f"({PANEL_LETTERS[k]}) {speed}"
 
 

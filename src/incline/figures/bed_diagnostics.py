@@ -86,7 +86,7 @@ def plot(bed, diagnostics, patch_mm=(8.0, 4.0)):
         h = holes[np.isfinite(holes)] * MM / r_mean
         ax_hole.hist(h, bins=25, color="C3", histtype="stepfilled", alpha=0.8)
         ax_hole.axvline(float(np.max(h)), color="k", ls=":", lw=0.8,
-                        label=f"largest: {np.max(h):.2f} r̄")
+                        label=f"largest: {np.max(h):.2f} mean radii")
         ax_hole.legend(loc="upper right")
     else:
         no_data(ax_hole)

@@ -5,7 +5,7 @@ Each is drawn with its mean L̃ ± SE from the fit file marked above it.
 """
 import numpy as np
 
-from incline.figures._common import (CM, D_label, engine_title, nearest_values, new_figure, no_data, pick,
+from incline.figures._common import (CM, LMEAN, VI, XI, D_label, engine_title, nearest_values, new_figure, no_data, pick,
                                      scalar, styled, trapped_distances, values)
 
 PAPER_RUNUPS = (0.005, 0.045, 0.105, 0.165)   # m, Fig. 6
@@ -33,7 +33,7 @@ def plot(cube, fit, bins=40, D=None, theta=None, Xi=PAPER_RUNUPS):
     for k, (x, (trapped, others)) in enumerate(zip(runups, samples)):
         color = f"C{k}"
         V = scalar(fit, "V_i", D=D, theta=theta, Xi=x)
-        label = f"X_i = {x * CM:.3g} cm" + (f" (V_i = {V * CM:.2g} cm/s)" if np.isfinite(V) else "")
+        label = f"{XI} = {x * CM:.3g} cm" + (f" ({VI} = {V * CM:.2g} cm/s)" if np.isfinite(V) else "")
         if others:
             label += f", {others} not trapped"
         counts, _, _ = ax.hist(trapped * CM, bins=edges, histtype="step", color=color, lw=1.4,
@@ -46,10 +46,10 @@ def plot(cube, fit, bins=40, D=None, theta=None, Xi=PAPER_RUNUPS):
         if np.isfinite(mean):
             ax.errorbar([mean * CM], [top * 1.08], xerr=[[se * CM if np.isfinite(se) else 0.0]] * 2,
                         marker="v", color=color, ls="none")
-    ax.set_ylim(0.0, top * 1.2 + 1.0)
+    ax.set_ylim(0.0, top * 1.6 + 1.0)
     ax.set_xlim(edges[0], edges[-1])
     ax.set_xlabel("stopping distance L (cm)")
     ax.set_ylabel("balls per bin")
-    ax.legend(loc="upper right", title="▼ mean L̃ ± SE")
+    ax.legend(loc="upper right", title=f"▼ mean {LMEAN} ± SE")
     ax.set_title(engine_title(cube, f"Distributions vs run-up, {D_label(D)}, θ = {theta:g}°"))
     return fig

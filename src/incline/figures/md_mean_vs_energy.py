@@ -6,7 +6,7 @@ has K (solid over its range, dotted below); the top axis gives V_i.
 """
 import numpy as np
 
-from incline.figures._common import (CM, STEEL_DENSITY, D_label, engine_title, marker_for_D, marker_kw,
+from incline.figures._common import (CM, LMEAN, STEEL_DENSITY, VI, D_label, engine_title, marker_for_D, marker_kw,
                                      new_figure, pick, point_errorbars, styled, values)
 from incline.figures.mean_vs_runup import linear_part
 from incline.launch import speed_from_runup
@@ -33,7 +33,7 @@ def plot(cube, fit, theta=None, density=None):
         L, yerr = point_errorbars(fit, "L_mean", CM, D=D, theta=theta)
         n = values(fit["n"].sel(D=D, theta=theta)) if "n" in fit else np.array([np.nan])
         per_speed = f", {np.nanmedian(n):.0f} balls per speed" if np.isfinite(n).any() else ""
-        ax.errorbar(E * MICROJOULE, L, yerr=yerr, ls="none", label=f"L̃, {D_label(D)}{per_speed}",
+        ax.errorbar(E * MICROJOULE, L, yerr=yerr, ls="none", label=f"{LMEAN} ± SE, {D_label(D)}{per_speed}",
                     **marker_kw(marker, filled, color))
         x_grid = np.linspace(0.0, float(np.nanmax(Xi)) * 1.05, 200)
         part = linear_part(fit, D, theta, x_grid, V, L / CM, yerr[0] / CM)
@@ -55,11 +55,14 @@ def plot(cube, fit, theta=None, density=None):
             return m7 * (np.asarray(V_cm, dtype=float) / CM) ** 2 * MICROJOULE
 
         top = ax.secondary_xaxis("top", functions=(forward, inverse))
-        top.set_xlabel("launch speed V_i (cm/s)")
-    ax.set_xlabel("initial kinetic energy E = ½mV_i² + ½Iω² (µJ)")
-    ax.set_ylabel("mean stopping distance L̃ (cm)")
+        V_max = forward(ax.get_xlim()[1])
+        step = 10.0 if V_max > 25 else 5.0
+        top.set_xticks(np.arange(step, V_max + 1e-9, step) if np.isfinite(V_max) else [])
+        top.set_xlabel(f"launch speed {VI} (cm/s)")
+    ax.set_xlabel(r"initial kinetic energy $E = \frac{1}{2}mV_i^2 + \frac{1}{2}I\omega^2$ (µJ)")
+    ax.set_ylabel(f"mean stopping distance {LMEAN} (cm)")
     ax.set_xlim(left=0.0)
     ax.set_ylim(bottom=0.0)
     ax.legend(loc="upper left")
-    ax.set_title(engine_title(cube, f"Mean stopping distance vs kinetic energy, θ = {theta:g}°"), pad=28)
+    ax.set_title(engine_title(cube, f"Mean stopping distance vs kinetic energy, θ = {theta:g}°"))
     return fig

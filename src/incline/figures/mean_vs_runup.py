@@ -6,7 +6,7 @@ lacks V_l, a or V_min, j is the SE-weighted mean of L̃ − V²/2K over the line
 """
 import numpy as np
 
-from incline.figures._common import (CM, D_label, engine_title, intercept_of_linear_part, launch_speed,
+from incline.figures._common import (CM, LMEAN, VI, XI, D_label, engine_title, intercept_of_linear_part, launch_speed,
                                      marker_for_D, marker_kw, new_figure, pick, point_errorbars, scalar,
                                      styled, values)
 from incline.launch import runup_from_speed
@@ -19,8 +19,10 @@ def linear_part(fit, D, theta, x_grid, V_points, L_points, L_err):
         return None
     V_from = scalar(fit, "K_linear_from", D=D)
     V_from = V_from if np.isfinite(V_from) else 0.0
-    j = intercept_of_linear_part(K, scalar(fit, "V_l", D=D), scalar(fit, "a", D=D),
-                                 scalar(fit, "V_min", D=D))
+    j = scalar(fit, "phenom_j", D=D)
+    if not np.isfinite(j):
+        j = intercept_of_linear_part(K, scalar(fit, "V_l", D=D), scalar(fit, "a", D=D),
+                                     scalar(fit, "V_min", D=D))
     note = ""
     if not np.isfinite(j):
         use = np.isfinite(L_points) & (V_points >= V_from)
@@ -30,7 +32,7 @@ def linear_part(fit, D, theta, x_grid, V_points, L_points, L_err):
         j = float(np.sum(weight * (L_points[use] - V_points[use] ** 2 / (2 * K))) / np.sum(weight))
         note = ", j from the points"
     line = launch_speed(x_grid, theta) ** 2 / (2 * K) + j
-    return line, runup_from_speed(V_from, theta), f"V²/2K + j, K = {K:.2g} m/s²{note}"
+    return line, runup_from_speed(V_from, theta), f"$V^2/2K + j$, K = {K:.2g} m/s², j = {j * 100:.2g} cm{note}"
 
 
 @styled
@@ -45,7 +47,7 @@ def plot(cube, fit, theta=None):
         color = f"C{k}"
         marker, filled = marker_for_D(D, k)
         L, yerr = point_errorbars(fit, "L_mean", CM, D=D, theta=theta)
-        ax.errorbar(Xi * CM, L, yerr=yerr, ls="none", label=f"L̃, {D_label(D)}",
+        ax.errorbar(Xi * CM, L, yerr=yerr, ls="none", label=f"{LMEAN} ± SE, {D_label(D)}",
                     **marker_kw(marker, filled, color))
         V = values(fit["V_i"].sel(D=D, theta=theta)) if "V_i" in fit else launch_speed(Xi, theta)
         part = linear_part(fit, D, theta, x_grid, V, L / CM, yerr[0] / CM)
@@ -55,8 +57,8 @@ def plot(cube, fit, theta=None):
         solid = x_grid >= x_from
         ax.plot(x_grid[solid] * CM, line[solid] * CM, color=color, label=label)
         ax.plot(x_grid[~solid] * CM, line[~solid] * CM, color=color, ls=":")
-    ax.set_xlabel("run-up X_i (cm)  [V_i² ∝ X_i]")
-    ax.set_ylabel("mean stopping distance L̃ (cm)")
+    ax.set_xlabel(f"run-up {XI} (cm)   [$V_i^2 \\propto X_i$]")
+    ax.set_ylabel(f"mean stopping distance {LMEAN} (cm)")
     ax.set_xlim(left=0.0)
     ax.set_ylim(bottom=0.0)
     ax.legend(loc="upper left")

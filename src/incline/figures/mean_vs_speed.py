@@ -5,7 +5,7 @@ fitted K(D), V_l(D), a, V_min of the fit file (Table I); V_l is marked on each c
 """
 import numpy as np
 
-from incline.figures._common import (CM, D_label, engine_title, finite, marker_for_D, marker_kw,
+from incline.figures._common import (CM, LMEAN, V_L, VI, D_label, engine_title, finite, marker_for_D, marker_kw,
                                      model_mean_distance, new_figure, pick, point_errorbars, scalar,
                                      styled, values)
 
@@ -32,9 +32,9 @@ def plot(cube, fit, theta=None):
         ax.plot(grid * CM, model_mean_distance(grid, K, V_l, a, V_min) * CM, color=color, lw=1.0)
         ax.plot([V_l * CM], [model_mean_distance(V_l, K, V_l, a, V_min) * CM], marker="|",
                 color=color, markersize=10, ls="none")
-    ax.plot([], [], color="0.3", lw=1.0, label="model: K above V_l (|), viscous a below")
-    ax.set_xlabel("launch speed V_i (cm/s)")
-    ax.set_ylabel("mean stopping distance L̃ (cm)")
+    ax.plot([], [], color="0.3", lw=1.0, label=f"model: K above {V_L} (|), viscous a below")
+    ax.set_xlabel(f"launch speed {VI} (cm/s)")
+    ax.set_ylabel(f"mean stopping distance {LMEAN} (cm)")
     ax.set_xlim(0.0, V_top * CM * 1.08 if V_top > 0 else None)
     ax.set_ylim(bottom=0.0)
     ax.legend(loc="upper left", ncols=2)

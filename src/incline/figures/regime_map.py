@@ -12,11 +12,15 @@ CAMPAIGN_MARKERS = "osD^v<>ph*"
 
 
 def regime_names(fit):
-    """flag value -> name ('A', 'B', 'C') from the regime variable's flag attrs."""
+    """flag value -> (letter, meaning) from the regime flag attrs, e.g. 0 -> ('A', 'trapped')."""
     attrs = fit["regime"].attrs
     flags = attrs.get("flag_values", [0, 1, 2])
     meanings = str(attrs.get("flag_meanings", "A B C")).split()
-    return {int(v): m for v, m in zip(np.atleast_1d(flags), meanings)}
+    names = {}
+    for value, meaning in zip(np.atleast_1d(flags), meanings):
+        letter, _, words = meaning.partition("_")
+        names[int(value)] = (letter, words.replace("_", " "))
+    return names
 
 
 @styled
@@ -25,6 +29,7 @@ def plot(fits):
     fig, axes = new_figure(figsize=(6.4, 4.8))
     ax = axes[0, 0]
     seen = set()
+    meanings = {}
     for k, (name, fit) in enumerate(sorted(fits.items())):
         marker = CAMPAIGN_MARKERS[k % len(CAMPAIGN_MARKERS)]
         if "regime" not in fit:
@@ -36,12 +41,13 @@ def plot(fits):
         ax.plot([], [], marker=marker, color="0.3", markerfacecolor="none", ls="none", label=name)
         for j in range(flags.shape[-1]):
             for value in np.unique(flags[..., j][np.isfinite(flags[..., j])]):
-                label = names.get(int(value), str(int(value)))
+                letter, meaning = names.get(int(value), ("?", "no regime"))
                 where = flags[..., j] == value
-                color = REGIME_COLORS.get(label, "0.5")
+                color = REGIME_COLORS.get(letter, "0.6")
                 ax.scatter(D[where] * MM, theta[where], marker=marker, s=36, facecolors="none",
                            edgecolors=color, linewidths=1.2)
-                seen.add(label)
+                seen.add(letter)
+                meanings[letter] = meaning
             unknown = ~np.isfinite(flags[..., j])
             if unknown.any():
                 ax.scatter(D[unknown] * MM, theta[unknown], marker="x", s=20, color="0.6", linewidths=0.8)
@@ -62,13 +68,14 @@ def plot(fits):
         no_data(ax, "no regime flags")
     for label, color in REGIME_COLORS.items():
         if label in seen:
-            ax.scatter([], [], marker="s", color=color, label=f"regime {label}")
+            words = meanings.get(label, "")
+            ax.scatter([], [], marker="s", color=color, label=f"regime {label}" + (f" ({words})" if words else ""))
     if "?" in seen:
         ax.scatter([], [], marker="x", color="0.6", label="no regime (fit failed)")
     if "theta_T" in seen:
-        ax.errorbar([], [], yerr=[], color="k", marker=".", label="θ_T fit (α = 0), CI")
+        ax.errorbar([], [], yerr=[], color="k", marker=".", label=r"$\theta_T$ (α = 0), 95% CI")
     ax.set_xlabel("ball diameter D (mm)")
     ax.set_ylabel("θ (degree)")
-    ax.legend(loc="upper right", ncols=2)
+    ax.legend(loc="upper right", ncols=2, fontsize=7)
     ax.set_title("Regimes over (D, θ), every campaign")
     return fig

@@ -6,7 +6,7 @@ escaped ones included), so it is the maximum-likelihood fit, not a fit to the bi
 """
 import numpy as np
 
-from incline.figures._common import (CM, MM, PANEL_LETTERS, D_label, engine_title, new_figure, no_data,
+from incline.figures._common import (CM, L_0, MM, PANEL_LETTERS, XI, D_label, engine_title, new_figure, no_data,
                                      pick, scalar, styled, trapped_distances, values)
 
 
@@ -52,12 +52,14 @@ def plot(cube, fit, bins=30, D=None, Xi=None, log=False):
             curve = n_tail * alpha * width * np.exp(-alpha * (x / MM - L0))
             se = f" ± {alpha_se / CM:.1g}" if np.isfinite(alpha_se) else ""
             ax.plot(x, curve, color="C1", label=f"exponential tail, α = {alpha / CM:.2g}{se} cm⁻¹")
-            ax.axvline(L0 * MM, color="C1", ls=":", lw=0.8, label=f"L0 = {L0 * MM:.2g} mm")
+            ax.axvline(L0 * MM, color="C1", ls=":", lw=0.8, label=f"{L_0} = {L0 * MM:.2g} mm")
         else:
             ax.text(0.97, 0.6, "no tail fit", transform=ax.transAxes, ha="right", color="C1")
         if log:
             ax.set_yscale("log")
         ax.set_xlim(0.0, top)
+        if not log:
+            ax.set_ylim(0.0, ax.get_ylim()[1] * 1.45)   # room for the legend above the bars
         ax.legend(loc="upper right")
-    fig.suptitle(engine_title(cube, f"Stopping distances, {D_label(D)}, X_i = {Xi * CM:.2g} cm"))
+    fig.suptitle(engine_title(cube, f"Stopping distances, {D_label(D)}, {XI} = {Xi * CM:.2g} cm"))
     return fig

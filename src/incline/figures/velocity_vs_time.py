@@ -34,7 +34,7 @@ def plot(traces):
     ax.plot([], [], marker=r"$\downarrow$", color="0.3", ls="none", markersize=9,
             label="bounces < ball radius from here")
     ax.set_xlabel("time t (s)")
-    ax.set_ylabel("x-velocity v_x (cm/s)")
+    ax.set_ylabel("x-velocity $v_x$ (cm/s)")
     ax.set_ylim(bottom=0.0)
     ax.legend(loc="upper right")
     ax.set_title(run_title(traces, "Velocity vs time"))
