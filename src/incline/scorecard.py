@@ -27,7 +27,6 @@ TOLERANCES = {
     "K_rel": 0.30,                # Table I K, relative
     "V_l_rel": 0.30,              # Table I V_l, relative
     "V_min_zero_cm_s": 1.0,       # "V_min consistent with zero": |V_min| below this, or 0 in the CI
-    "viscous_decel_rel": 0.5,     # maximum viscous deceleration a V_l, relative
     "threshold_abs_cm_s": 2.0,    # trapping speed threshold (3 and 6.5 cm/s), absolute
     "travel_rel": 0.5,            # "travel about 15 cm before trapping", relative
     "D_match_mm": 0.05,           # a fitted D stands for the paper's D when this close
@@ -307,9 +306,9 @@ def _table1(fits, pv):
     decel = None if a is None or Vl is None else a * Vl * 1e2
     paper_decel = float(t1["max_viscous_deceleration_cm_s2"]["value"])
     rows.append(_row("table1.max_viscous_deceleration", "fig08", f"maximum viscous deceleration a V_l (D = {Dmax:g} mm)",
-                     paper_decel, decel, "cm/s²", f"±{TOLERANCES['viscous_decel_rel']:.0%}",
-                     ok=_rel_ok(decel, paper_decel, TOLERANCES["viscous_decel_rel"]),
-                     note="the paper's value is a × V_l with its inconsistent a"))
+                     paper_decel, decel, "cm/s²", "none: paper inconsistent",
+                     status="not run" if decel is None else "n/a",
+                     note="the paper's value is its inconsistent a times V_l (see table1.a)"))
     ex = t1["example"]
     K = _scaled(_at(ds, "K", D_mm=float(ex["D_mm"])), 1e2)
     rows.append(_row("table1.example.deceleration", "fig08",
