@@ -6,9 +6,10 @@ The cubes are synthetic but shaped like the physics: stopping distance = a deter
 length from the paper's phenomenological model (K, V_l, a, V_min of Table I's trend) with 8 %
 scatter, plus a peak of order D, plus an exponential trapping length of rate α(θ) = a'(sin θ_T −
 sin θ) + exp(−a_B D³ sin²θ) cm⁻¹; balls beyond the plane's end escape (right-censored). The fits are
-incline.fit.fit_campaign's, so they follow docs/data_model.md. The bed diagnostics are
-incline.bed_diagnostics.diagnose's when that exists, else the simple stand-ins below. Seeds are
-fixed, so the output is the same on every run (for the same incline.fit).
+incline.fit.fit_campaign's, so they follow docs/data_model.md; the bed patch is incline.beds.generate's
+and its diagnostics incline.bed_diagnostics.diagnose's. The traces are a toy trajectory (long jumps,
+then small bounces and rolling). Seeds are fixed, so the output is the same on every run for the same
+library code; after a change in incline.fit, rerun this and then the baselines command.
 """
 import math
 import sys
@@ -16,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
-from scipy import spatial
 
+from incline import bed_diagnostics
 from incline.beds import generate
 from incline.launch import runup_from_speed, speed_from_runup
 from incline.records import STATUS_ATTRS
@@ -210,53 +211,8 @@ def make_patch(length=8 * MM, width=4 * MM, r_min=0.20 * MM, r_max=0.25 * MM, fr
     return generate(length, width, r_min, r_max, fraction, seed=SEED)
 
 
-def simple_diagnostics(bed):
-    x, y, r = (np.asarray(bed[k]) for k in ("x", "y", "r"))
-    L, W = bed.attrs["length"], bed.attrs["width"]
-    box = np.array([L, W])
-    pos = np.column_stack([x, y])
-    n = x.size
-    d = pos[:, None, :] - pos[None, :, :]
-    d -= box * np.round(d / box)
-    dist = np.sqrt(np.sum(d**2, axis=-1))
-    iu = np.triu_indices(n, 1)
-    edges = np.linspace(0.0, 2.0 * MM, 61)
-    counts, _ = np.histogram(dist[iu], bins=edges)
-    r_bin = 0.5 * (edges[1:] + edges[:-1])
-    shell = math.pi * (edges[1:] ** 2 - edges[:-1] ** 2)
-    g = 2 * counts / n / (n / (L * W) * shell)
-    near = (dist < 1.2 * (r[:, None] + r[None, :])) & ~np.eye(n, dtype=bool)
-    phase = np.exp(6j * np.arctan2(d[..., 1], d[..., 0]))
-    psi = np.array([phase[i, near[i]].mean() if near[i].any() else 0.0 for i in range(n)])
-    shifts = [(a, b) for a in (-1, 0, 1) for b in (-1, 0, 1)]
-    tiled = np.vstack([pos + box * s for s in shifts])
-    tiled_r = np.tile(r, len(shifts))
-    tri = spatial.Delaunay(tiled)
-    P = tiled[tri.simplices]
-    ax, ay, bx, by, cx, cy = P[:, 0, 0], P[:, 0, 1], P[:, 1, 0], P[:, 1, 1], P[:, 2, 0], P[:, 2, 1]
-    den = 2 * (ax * (by - cy) + bx * (cy - ay) + cx * (ay - by))
-    ux = ((ax**2 + ay**2) * (by - cy) + (bx**2 + by**2) * (cy - ay) + (cx**2 + cy**2) * (ay - by)) / den
-    uy = ((ax**2 + ay**2) * (cx - bx) + (bx**2 + by**2) * (ax - cx) + (cx**2 + cy**2) * (bx - ax)) / den
-    inside = (ux >= 0) & (ux < L) & (uy >= 0) & (uy < W)
-    centre = np.column_stack([ux, uy])[:, None, :]
-    gap = np.sqrt(np.sum((P - centre) ** 2, axis=-1)) - tiled_r[tri.simplices]
-    hole = gap.min(axis=1)[inside]
-    hole = np.sort(hole[hole > 0])
-    return xr.Dataset(
-        {"g_r": ("r_bin", g, {"units": "1"}), "psi6_local": ("grain", np.abs(psi), {"units": "1"}),
-         "psi6_global": ((), float(np.abs(psi.mean())), {"units": "1"}),
-         "fraction": ((), float(np.sum(np.pi * r**2) / (L * W)), {"units": "1"}),
-         "empty_circle_radius": ("circle", hole, {"units": "m"})},
-        coords={"r_bin": ("r_bin", r_bin, {"units": "m"})},
-        attrs={"source": "tests/data/make_test_data.py stand-in diagnostics"})
-
-
 def diagnose(bed):
-    try:
-        from incline.bed_diagnostics import diagnose as real
-    except ImportError:
-        return simple_diagnostics(bed)
-    result = real(bed)
+    result = bed_diagnostics.diagnose(bed)
     if not isinstance(result, xr.Dataset):
         result = xr.Dataset({k: np.asarray(v) for k, v in dict(result).items()})
     for name in ("psi6_local",):   # netCDF has no complex type: keep the magnitude

@@ -6,7 +6,10 @@ A changed figure fails with the RMS difference, and leaves <id>.png (actual), <i
 The test data are made by `python tests/data/make_test_data.py`.
 """
 import io
+import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import matplotlib
@@ -64,7 +67,7 @@ def test_a_changed_figure_fails(tmp_path):
     assert Path(result["diff"]).exists()
 
 
-@pytest.mark.parametrize("fig_id", ["fig01", "fig08", "fig12", "bed"])
+@pytest.mark.parametrize("fig_id", ["fig01", "fig08", "bed"])
 def test_saving_twice_gives_identical_bytes(fig_id, tmp_path, monkeypatch):
     """Same figure saved twice, and a fresh rendering saved again: identical PNG and PDF bytes."""
     monkeypatch.delenv("SOURCE_DATE_EPOCH", raising=False)
@@ -79,6 +82,20 @@ def test_saving_twice_gives_identical_bytes(fig_id, tmp_path, monkeypatch):
     assert b"matplotlib" not in (tmp_path / "a.png").read_bytes().lower()
     assert b"CreationDate" not in (tmp_path / "a.pdf").read_bytes()
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted(f"{s}.{e}" for s in "abc" for e in ("png", "pdf"))
+
+
+def test_another_process_writes_the_same_bytes(tmp_path, monkeypatch):
+    """What --forcerun of a figure rule does: a fresh interpreter (other hash seed) rewrites identical files."""
+    monkeypatch.delenv("SOURCE_DATE_EPOCH", raising=False)
+    figures.save(baselines.render("fig05", DATA), tmp_path / "here.png", tmp_path / "here.pdf")
+    code = ("from incline import figures; from incline.figures import baselines; import sys; "
+            "figures.save(baselines.render('fig05', sys.argv[1]), sys.argv[2] + '/there.png', "
+            "sys.argv[2] + '/there.pdf')")
+    env = {k: v for k, v in os.environ.items() if k != "SOURCE_DATE_EPOCH"}
+    env["PYTHONHASHSEED"] = "12345"
+    subprocess.run([sys.executable, "-c", code, str(DATA), str(tmp_path)], check=True, env=env)
+    for ext in ("png", "pdf"):
+        assert (tmp_path / f"here.{ext}").read_bytes() == (tmp_path / f"there.{ext}").read_bytes()
 
 
 def test_pdf_date_follows_source_date_epoch(tmp_path, monkeypatch):

@@ -42,7 +42,7 @@ def plot(bed, diagnostics, patch_mm=(8.0, 4.0)):
         if psi_abs is not None:
             coll.set_array(psi_abs[inside])
             coll.set_clim(0.0, 1.0)
-            fig.colorbar(coll, ax=ax_top, label="|ψ6| local", shrink=0.8)
+            fig.colorbar(coll, ax=ax_top, label=r"local $|\psi_6|$", shrink=0.8)
         else:
             coll.set_facecolor("0.75")
         ax_top.add_collection(coll)
@@ -76,8 +76,8 @@ def plot(bed, diagnostics, patch_mm=(8.0, 4.0)):
     else:
         no_data(ax_psi)
     psi_global = _attr_or_var(diagnostics, "psi6_global")
-    text = f"|ψ6| global = {float(np.abs(psi_global)):.3f}" if psi_global is not None else ""
-    ax_psi.set_xlabel("|ψ6| local")
+    text = f"global $|\\psi_6|$ = {float(np.abs(psi_global)):.3f}" if psi_global is not None else ""
+    ax_psi.set_xlabel(r"local $|\psi_6|$")
     ax_psi.set_ylabel("grains")
     ax_psi.set_title(f"(c) bond order  {text}", loc="left")
 
