@@ -18,8 +18,8 @@ F_TOP, F_VSTOP, F_TREST, F_LPLANE, F_SKIN, F_RMAX, F_ZGMAX, F_W = range(12, 20)
 F_X0, F_CX, F_CY, F_OVERLAP_MAX, F_SHEET = range(20, 25)
 N_FLOAT = 25
 # int parameter vector
-I_LAW, I_CLIP, I_NMAX, I_NX, I_NY, I_SAMPLE_EVERY, I_STOP_RULE, I_LISTCAP = range(8)
-N_INT = 8
+I_LAW, I_CLIP, I_NMAX, I_NX, I_NY, I_SAMPLE_EVERY, I_STOP_RULE, I_LISTCAP, I_JUMPS = range(9)
+N_INT = 9
 
 MAXC = 16  # simultaneous contacts a ball can hold
 
@@ -118,26 +118,19 @@ def _gap(px, py, pz, bx, by, bz, fp, nl, lx, ly, lz, lr):
 
 
 @njit(cache=True)
-def _contact(nx_, ny_, nz_, delta, pid, v, w, vh, wh, fp, law, clip, dt,
-             old_id, old_xi, n_old, new_id, new_xi, n_new, force, torque):
-    """Add one contact's force and torque; store its tangential spring. Returns 1 if the contact is new."""
-    R = fp[F_R]
+def _contact_force(nx_, ny_, nz_, delta, is_new, vx, vy, vz, wx, wy, wz, hx, hy, hz, hwx, hwy, hwz,
+                   xx, xy, xz, R, k, eta, kt0, etat0, mu, law, clip, dt):
+    """One contact's force on the ball and its new tangential spring (scalars in, scalars out).
+
+    n points from the partner to the ball's centre; v, w are the predicted velocities the dashpots
+    see, h, hw the half-step ones the spring grows with; xx, xy, xz the spring before the step.
+    Returns (force, torque, spring) as 9 numbers.
+    """
     # contact-point velocity (partner fixed); the contact point sits at -R n from the centre
-    cvx = v[0] - R * (w[1] * nz_ - w[2] * ny_)
-    cvy = v[1] - R * (w[2] * nx_ - w[0] * nz_)
-    cvz = v[2] - R * (w[0] * ny_ - w[1] * nx_)
+    cvx = vx - R * (wy * nz_ - wz * ny_)
+    cvy = vy - R * (wz * nx_ - wx * nz_)
+    cvz = vz - R * (wx * ny_ - wy * nx_)
     vn = cvx * nx_ + cvy * ny_ + cvz * nz_
-    is_new = 1
-    xx = 0.0
-    xy = 0.0
-    xz = 0.0
-    for q in range(n_old):
-        if old_id[q] == pid:
-            is_new = 0
-            xx = old_xi[q, 0]
-            xy = old_xi[q, 1]
-            xz = old_xi[q, 2]
-            break
     if law == 0:
         # A force sample stands for the step around it. At a contact's first and last sample (less
         # than one step of motion from its edge) the dashpot, which jumps to η|v_n| there, and the
@@ -151,41 +144,37 @@ def _contact(nx_, ny_, nz_, delta, pid, v, w, vh, wh, fp, law, clip, dt,
             if delta < sv and (is_new or vn > 0.0):
                 wd = 0.5 + delta / sv
                 spring = (delta + 0.5 * sv) ** 2 / (2.0 * sv)
-        fn = fp[F_K] * spring - wd * fp[F_ETA] * vn
-        kt = fp[F_KT]
-        etat = wd * fp[F_ETAT]
+        fn = k * spring - wd * eta * vn
+        kt = kt0
+        etat = wd * etat0
     else:
         sd = math.sqrt(delta)
         qd = math.sqrt(sd)
-        fn = fp[F_K] * delta * sd - fp[F_ETA] * qd * vn
-        kt = fp[F_KT] * sd
-        etat = fp[F_ETAT] * qd
+        fn = k * delta * sd - eta * qd * vn
+        kt = kt0 * sd
+        etat = etat0 * qd
     if clip and fn < 0.0:
         fn = 0.0
     vtx = cvx - vn * nx_
     vty = cvy - vn * ny_
     vtz = cvz - vn * nz_
     # half-step slip velocity for the spring's growth
-    hvx = vh[0] - R * (wh[1] * nz_ - wh[2] * ny_)
-    hvy = vh[1] - R * (wh[2] * nx_ - wh[0] * nz_)
-    hvz = vh[2] - R * (wh[0] * ny_ - wh[1] * nx_)
+    hvx = hx - R * (hwy * nz_ - hwz * ny_)
+    hvy = hy - R * (hwz * nx_ - hwx * nz_)
+    hvz = hz - R * (hwx * ny_ - hwy * nx_)
     hn = hvx * nx_ + hvy * ny_ + hvz * nz_
-    hvx -= hn * nx_
-    hvy -= hn * ny_
-    hvz -= hn * nz_
     # keep the spring in the current tangent plane
     xn = xx * nx_ + xy * ny_ + xz * nz_
-    xx = xx - xn * nx_ + hvx * dt
-    xy = xy - xn * ny_ + hvy * dt
-    xz = xz - xn * nz_ + hvz * dt
+    xx = xx - xn * nx_ + (hvx - hn * nx_) * dt
+    xy = xy - xn * ny_ + (hvy - hn * ny_) * dt
+    xz = xz - xn * nz_ + (hvz - hn * nz_) * dt
     ftx = -kt * xx - etat * vtx
     fty = -kt * xy - etat * vty
     ftz = -kt * xz - etat * vtz
     ft2 = ftx * ftx + fty * fty + ftz * ftz
-    flim = fp[F_MU] * max(fn, 0.0)
+    flim = mu * max(fn, 0.0)
     if ft2 > flim * flim:
-        ft = math.sqrt(ft2)
-        s = flim / ft
+        s = flim / math.sqrt(ft2)
         ftx *= s
         fty *= s
         ftz *= s
@@ -194,115 +183,19 @@ def _contact(nx_, ny_, nz_, delta, pid, v, w, vh, wh, fp, law, clip, dt,
             xx = -(ftx + etat * vtx) / kt
             xy = -(fty + etat * vty) / kt
             xz = -(ftz + etat * vtz) / kt
-    new_id[n_new] = pid
-    new_xi[n_new, 0] = xx
-    new_xi[n_new, 1] = xy
-    new_xi[n_new, 2] = xz
-    force[0] += fn * nx_ + ftx
-    force[1] += fn * ny_ + fty
-    force[2] += fn * nz_ + ftz
     # torque (-R n) x F_t
-    torque[0] += -R * (ny_ * ftz - nz_ * fty)
-    torque[1] += -R * (nz_ * ftx - nx_ * ftz)
-    torque[2] += -R * (nx_ * fty - ny_ * ftx)
-    return is_new
+    return (fn * nx_ + ftx, fn * ny_ + fty, fn * nz_ + ftz,
+            -R * (ny_ * ftz - nz_ * fty), -R * (nz_ * ftx - nx_ * ftz), -R * (nx_ * fty - ny_ * ftx),
+            xx, xy, xz)
 
 
 @njit(cache=True)
-def _forces(p, v, w, vh, wh, fp, ip, dt, nl, lx, ly, lz, lr, lid,
-            old_id, old_xi, n_old, new_id, new_xi, force, torque, newc, errinfo):
-    """All contact forces at position p. Returns the contact count, or -ERR code.
-
-    newc receives the partner ids of the contacts that begin now; newc[0..] with count in errinfo[2].
-    errinfo[0] = worst overlap / R, errinfo[1] = its partner.
-    """
-    R = fp[F_R]
-    law = ip[I_LAW]
-    clip = ip[I_CLIP]
-    force[0] = 0.0
-    force[1] = 0.0
-    force[2] = 0.0
-    torque[0] = 0.0
-    torque[1] = 0.0
-    torque[2] = 0.0
-    n_new = 0
-    n_begin = 0
-    worst = 0.0
-    worst_id = 0
-    px = p[0]
-    py = p[1]
-    pz = p[2]
-    for q in range(nl):
-        ex = px - lx[q]
-        ey = py - ly[q]
-        ez = pz - lz[q]
-        lim = R + lr[q]
-        d2 = ex * ex + ey * ey + ez * ez
-        if d2 < lim * lim:
-            if n_new >= MAXC:
-                return -ERR_CONTACTS
-            d = math.sqrt(d2)
-            inv = 1.0 / d
-            delta = lim - d
-            if delta > worst:
-                worst = delta
-                worst_id = lid[q]
-            if _contact(ex * inv, ey * inv, ez * inv, delta, lid[q], v, w, vh, wh, fp, law, clip, dt,
-                        old_id, old_xi, n_old, new_id, new_xi, n_new, force, torque):
-                newc[n_begin] = lid[q]
-                n_begin += 1
-            n_new += 1
-    if pz < R:  # the flat base
-        if n_new >= MAXC:
-            return -ERR_CONTACTS
-        delta = R - pz
-        if delta > worst:
-            worst = delta
-            worst_id = BASE
-        if _contact(0.0, 0.0, 1.0, delta, BASE, v, w, vh, wh, fp, law, clip, dt,
-                    old_id, old_xi, n_old, new_id, new_xi, n_new, force, torque):
-            newc[n_begin] = BASE
-            n_begin += 1
-        n_new += 1
-    if fp[F_SHEET] > 0.0 and px < R:
-        # the sheet: a half-plane at top for x < 0, its edge a line along y at (0, top)
-        top = fp[F_TOP]
-        hz = pz - top
-        if hz > 0.0:
-            if px <= 0.0:
-                d = hz
-                nx_ = 0.0
-                nz_ = 1.0
-            else:
-                d = math.sqrt(px * px + hz * hz)
-                nx_ = px / d
-                nz_ = hz / d
-            if d < R:
-                if n_new >= MAXC:
-                    return -ERR_CONTACTS
-                delta = R - d
-                if delta > worst:
-                    worst = delta
-                    worst_id = SHEET
-                if _contact(nx_, 0.0, nz_, delta, SHEET, v, w, vh, wh, fp, law, clip, dt,
-                            old_id, old_xi, n_old, new_id, new_xi, n_new, force, torque):
-                    newc[n_begin] = SHEET
-                    n_begin += 1
-                n_new += 1
-    errinfo[0] = worst / R
-    errinfo[1] = worst_id
-    errinfo[2] = n_begin
-    return n_new
-
-
-@njit(cache=True)
-def _flight_steps(v, gnorm, gap, dt):
+def _flight_steps(speed, gnorm, gap, dt):
     """Whole steps the ball can fly before its surface can have moved by gap."""
-    s = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
     if gnorm > 0.0:
-        t = 2.0 * gap / (s + math.sqrt(s * s + 2.0 * gnorm * gap))
-    elif s > 0.0:
-        t = gap / s
+        t = 2.0 * gap / (speed + math.sqrt(speed * speed + 2.0 * gnorm * gap))
+    elif speed > 0.0:
+        t = gap / speed
     else:
         return 1 << 60
     if t > 1e18 * dt:
@@ -343,25 +236,36 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
     samples (ns, 10): t, x, y, z, vx, vy, vz, wx, wy, wz every ip[I_SAMPLE_EVERY] steps (0: none).
     events (ne, 3): t, x, partner of each contact that begins. flights (nf, 3): takeoff time,
     landing time, x distance flown. Arrays of length 0 record nothing; ires[R_OVERFLOW] flags a full one.
+    The state lives in scalars and the hot loop calls only scalar functions: passing arrays to a
+    function costs reference counting that would dominate a step.
     """
     dt = fp[F_DT]
     R = fp[F_R]
     m = fp[F_M]
     inertia = fp[F_I]
-    g = np.empty(3)
-    g[0] = fp[F_GX]
-    g[1] = fp[F_GY]
-    g[2] = fp[F_GZ]
-    gnorm = math.sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2])
+    gxx = fp[F_GX]
+    gyy = fp[F_GY]
+    gzz = fp[F_GZ]
+    gnorm = math.sqrt(gxx * gxx + gyy * gyy + gzz * gzz)
+    k = fp[F_K]
+    eta = fp[F_ETA]
+    kt = fp[F_KT]
+    etat = fp[F_ETAT]
+    mu = fp[F_MU]
+    top = fp[F_TOP]
+    sheet = fp[F_SHEET] > 0.0
+    law = ip[I_LAW]
+    clip = ip[I_CLIP]
     vstop2 = fp[F_VSTOP] * fp[F_VSTOP]
     rest_need = int(math.ceil(fp[F_TREST] / dt - 1e-9))
     lplane = fp[F_LPLANE]
-    omax = fp[F_OVERLAP_MAX]
+    omax = fp[F_OVERLAP_MAX] * R
     nmax = ip[I_NMAX]
     every = ip[I_SAMPLE_EVERY]
     stop_rule = ip[I_STOP_RULE]
+    use_jumps = ip[I_JUMPS]
     skin = fp[F_SKIN]
-    rebuild_at = 0.5 * skin
+    rebuild2 = (0.5 * skin) ** 2
 
     cap = ip[I_LISTCAP]
     lx = np.empty(cap)
@@ -369,36 +273,35 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
     lz = np.empty(cap)
     lr = np.empty(cap)
     lid = np.empty(cap, dtype=np.int64)
-    ida = np.empty(MAXC, dtype=np.int64)
-    xia = np.zeros((MAXC, 3))
-    idb = np.empty(MAXC, dtype=np.int64)
-    xib = np.zeros((MAXC, 3))
-    newc = np.empty(MAXC + 2, dtype=np.int64)
-    errinfo = np.zeros(3)
-    p = p0.copy()
-    v = v0.copy()
-    w = w0.copy()
-    vh = v0.copy()
-    wh = w0.copy()
-    vp = v0.copy()
-    wp = w0.copy()
-    force = np.zeros(3)
-    torque = np.zeros(3)
-    a = np.zeros(3)
-    al = np.zeros(3)
+    tab_id = np.zeros((2, MAXC), dtype=np.int64)
+    tab_xi = np.zeros((2, MAXC, 3))
+    cnx = np.empty(MAXC)
+    cny = np.empty(MAXC)
+    cnz = np.empty(MAXC)
+    cdl = np.empty(MAXC)
+    cid = np.empty(MAXC, dtype=np.int64)
 
-    for k in range(N_IRES):
-        ires[k] = 0
+    px, py, pz = p0[0], p0[1], p0[2]
+    vx, vy, vz = v0[0], v0[1], v0[2]
+    wx, wy, wz = w0[0], w0[1], w0[2]
+    hx, hy, hz = vx, vy, vz
+    hwx, hwy, hwz = wx, wy, wz
+    ux, uy, uz = vx, vy, vz
+    uwx, uwy, uwz = wx, wy, wz
+    ax, ay, az = gxx, gyy, gzz
+    alx, aly, alz = 0.0, 0.0, 0.0
+
+    for q in range(N_IRES):
+        ires[q] = 0
     ns_cap = samples.shape[0]
     ne_cap = events.shape[0]
     nf_cap = flights.shape[0]
     n_s = 0
     n_e = 0
     n_f = 0
+    overflow = 0
 
-    bx = p[0]
-    by = p[1]
-    bz = p[2]
+    bx, by, bz = px, py, pz
     nl = _build_list(bx, by, bz, fp, ip, gx, gy, gz, gr, gid, cell_start, lx, ly, lz, lr, lid)
     n_rebuild = 1
     status = -1
@@ -407,30 +310,11 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
         status = ST_ERROR
         err = ERR_LIST
         nl = 0
-    nc = _forces(p, v, w, v, w, fp, ip, 0.0, nl, lx, ly, lz, lr, lid,
-                 ida, xia, 0, idb, xib, force, torque, newc, errinfo)
-    if nc < 0:
-        status = ST_ERROR
-        err = -nc
-        nc = 0
+    cur = 0
+    n_old = 0
+    nc = 0
     n_coll = 0
     step = 0
-    for q in range(int(errinfo[2])):
-        if newc[q] >= BASE:
-            n_coll += 1
-        if n_e < ne_cap:
-            events[n_e, 0] = 0.0
-            events[n_e, 1] = p[0]
-            events[n_e, 2] = newc[q]
-            n_e += 1
-        else:
-            ires[R_OVERFLOW] = 1
-    # the springs live in buffer b now
-    n_old = nc
-    cur_is_a = False
-    for k in range(3):
-        a[k] = force[k] / m + g[k]
-        al[k] = torque[k] / inertia
     rest = 0
     air_steps = 0
     contact_steps = 0
@@ -438,168 +322,291 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
     jumps = 0
     jumped = 0
     takeoff_t = 0.0
-    takeoff_x = p[0]
+    takeoff_x = px
     next_sample = 0
-    if every > 0 and n_s < ns_cap:
-        samples[0, 0] = 0.0
-        for k in range(3):
-            samples[0, 1 + k] = p[k]
-            samples[0, 4 + k] = v[k]
-            samples[0, 7 + k] = w[k]
-        n_s = 1
-        next_sample = every
+    worst = 0.0
+    worst_id = 0
+    dts = 0.0    # the springs do not grow in the evaluation at t = 0
+    first = True
 
     while status < 0:
-        if nc == 0:
-            # flight: jump whole steps of the exact parabola while no contact is possible
-            dx = p[0] - bx
-            dy = p[1] - by
-            dz = p[2] - bz
-            if dx * dx + dy * dy + dz * dz > rebuild_at * rebuild_at:
-                bx = p[0]
-                by = p[1]
-                bz = p[2]
+        if not first:
+            if nc == 0 and use_jumps:
+                # flight: jump whole steps of the exact parabola while no contact is possible
+                ddx = px - bx
+                ddy = py - by
+                ddz = pz - bz
+                if ddx * ddx + ddy * ddy + ddz * ddz > rebuild2:
+                    bx, by, bz = px, py, pz
+                    nl = _build_list(bx, by, bz, fp, ip, gx, gy, gz, gr, gid, cell_start, lx, ly, lz, lr, lid)
+                    n_rebuild += 1
+                    if nl < 0:
+                        status = ST_ERROR
+                        err = ERR_LIST
+                        break
+                gap = _gap(px, py, pz, bx, by, bz, fp, nl, lx, ly, lz, lr)
+                nj = _flight_steps(math.sqrt(vx * vx + vy * vy + vz * vz), gnorm, gap, dt)
+                # above the highest grain top nothing can be touched until the centre falls to top + R
+                nz_ = _steps_to_plane(pz, vz, gzz, top + R, dt)
+                if nz_ > nj:
+                    nj = nz_
+                nj -= 1
+                if nj > nmax - step:
+                    nj = nmax - step
+                if every > 0 and n_s < ns_cap and nj > next_sample - step:
+                    nj = next_sample - step
+                if nj >= 2:
+                    tj = nj * dt
+                    px += vx * tj + 0.5 * gxx * tj * tj
+                    py += vy * tj + 0.5 * gyy * tj * tj
+                    pz += vz * tj + 0.5 * gzz * tj * tj
+                    vx += gxx * tj
+                    vy += gyy * tj
+                    vz += gzz * tj
+                    step += nj
+                    jumps += 1
+                    jumped += nj
+                    air_steps += nj
+                    rest = 0
+                    if not (px == px and pz == pz and vx == vx):
+                        status = ST_ERROR
+                        err = ERR_NAN
+                        break
+                    if every > 0 and step == next_sample and n_s < ns_cap:
+                        samples[n_s, 0] = step * dt
+                        samples[n_s, 1] = px
+                        samples[n_s, 2] = py
+                        samples[n_s, 3] = pz
+                        samples[n_s, 4] = vx
+                        samples[n_s, 5] = vy
+                        samples[n_s, 6] = vz
+                        samples[n_s, 7] = wx
+                        samples[n_s, 8] = wy
+                        samples[n_s, 9] = wz
+                        n_s += 1
+                        next_sample += every
+                    if stop_rule and px > lplane:
+                        status = ST_ESCAPED
+                        break
+                    if step >= nmax:
+                        status = ST_TIMEOUT
+                        break
+                    continue
+            # velocity Verlet: half kick, drift, predicted end velocity for the dashpots
+            hdt = 0.5 * dt
+            hx = vx + hdt * ax
+            hy = vy + hdt * ay
+            hz = vz + hdt * az
+            hwx = wx + hdt * alx
+            hwy = wy + hdt * aly
+            hwz = wz + hdt * alz
+            px += dt * hx
+            py += dt * hy
+            pz += dt * hz
+            ux = hx + hdt * ax
+            uy = hy + hdt * ay
+            uz = hz + hdt * az
+            uwx = hwx + hdt * alx
+            uwy = hwy + hdt * aly
+            uwz = hwz + hdt * alz
+            step += 1
+            dts = dt
+            ddx = px - bx
+            ddy = py - by
+            ddz = pz - bz
+            if ddx * ddx + ddy * ddy + ddz * ddz > rebuild2:
+                bx, by, bz = px, py, pz
                 nl = _build_list(bx, by, bz, fp, ip, gx, gy, gz, gr, gid, cell_start, lx, ly, lz, lr, lid)
                 n_rebuild += 1
                 if nl < 0:
                     status = ST_ERROR
                     err = ERR_LIST
                     break
-            gap = _gap(p[0], p[1], p[2], bx, by, bz, fp, nl, lx, ly, lz, lr)
-            nj = _flight_steps(v, gnorm, gap, dt)
-            # above the highest grain top nothing can be touched until the centre falls to top + R
-            nz_ = _steps_to_plane(p[2], v[2], g[2], fp[F_TOP] + R, dt)
-            if nz_ > nj:
-                nj = nz_
-            nj -= 1
-            if nj > nmax - step:
-                nj = nmax - step
-            if every > 0 and n_s < ns_cap and nj > next_sample - step:
-                nj = next_sample - step
-            if nj >= 2:
-                tj = nj * dt
-                for k in range(3):
-                    p[k] += v[k] * tj + 0.5 * g[k] * tj * tj
-                    v[k] += g[k] * tj
-                step += nj
-                jumps += 1
-                jumped += nj
-                air_steps += nj
-                rest = 0
-                if not (p[0] == p[0] and p[2] == p[2] and v[0] == v[0]):
-                    status = ST_ERROR
-                    err = ERR_NAN
+
+        # --- contacts at the new position
+        nn = 0
+        too_many = False
+        for q in range(nl):
+            ex = px - lx[q]
+            ey = py - ly[q]
+            ez = pz - lz[q]
+            lim = R + lr[q]
+            d2 = ex * ex + ey * ey + ez * ez
+            if d2 < lim * lim:
+                if nn >= MAXC:
+                    too_many = True
                     break
-                if stop_rule and p[0] > lplane:
-                    status = ST_ESCAPED
-                    break
-                if step >= nmax:
-                    status = ST_TIMEOUT
-                    break
-                if every > 0 and step == next_sample and n_s < ns_cap:
-                    samples[n_s, 0] = step * dt
-                    for k in range(3):
-                        samples[n_s, 1 + k] = p[k]
-                        samples[n_s, 4 + k] = v[k]
-                        samples[n_s, 7 + k] = w[k]
-                    n_s += 1
-                    next_sample += every
-                continue
-        # one velocity Verlet step
-        for k in range(3):
-            vh[k] = v[k] + 0.5 * dt * a[k]
-            wh[k] = w[k] + 0.5 * dt * al[k]
-            p[k] += dt * vh[k]
-            vp[k] = vh[k] + 0.5 * dt * a[k]
-            wp[k] = wh[k] + 0.5 * dt * al[k]
-        step += 1
-        dx = p[0] - bx
-        dy = p[1] - by
-        dz = p[2] - bz
-        if dx * dx + dy * dy + dz * dz > rebuild_at * rebuild_at:
-            bx = p[0]
-            by = p[1]
-            bz = p[2]
-            nl = _build_list(bx, by, bz, fp, ip, gx, gy, gz, gr, gid, cell_start, lx, ly, lz, lr, lid)
-            n_rebuild += 1
-            if nl < 0:
-                status = ST_ERROR
-                err = ERR_LIST
-                break
-        had = nc
-        if cur_is_a:
-            nc = _forces(p, vp, wp, vh, wh, fp, ip, dt, nl, lx, ly, lz, lr, lid,
-                         ida, xia, n_old, idb, xib, force, torque, newc, errinfo)
-        else:
-            nc = _forces(p, vp, wp, vh, wh, fp, ip, dt, nl, lx, ly, lz, lr, lid,
-                         idb, xib, n_old, ida, xia, force, torque, newc, errinfo)
-        if nc < 0:
+                d = math.sqrt(d2)
+                inv = 1.0 / d
+                cnx[nn] = ex * inv
+                cny[nn] = ey * inv
+                cnz[nn] = ez * inv
+                cdl[nn] = lim - d
+                cid[nn] = lid[q]
+                nn += 1
+        if pz < R and nn < MAXC:  # the flat base
+            cnx[nn] = 0.0
+            cny[nn] = 0.0
+            cnz[nn] = 1.0
+            cdl[nn] = R - pz
+            cid[nn] = BASE
+            nn += 1
+        if sheet and px < R and pz > top and nn < MAXC:
+            # the sheet: a half-plane at top for x < 0, its edge a line along y at (0, top)
+            hgt = pz - top
+            if px <= 0.0:
+                if hgt < R:
+                    cnx[nn] = 0.0
+                    cny[nn] = 0.0
+                    cnz[nn] = 1.0
+                    cdl[nn] = R - hgt
+                    cid[nn] = SHEET
+                    nn += 1
+            else:
+                d = math.sqrt(px * px + hgt * hgt)
+                if d < R:
+                    cnx[nn] = px / d
+                    cny[nn] = 0.0
+                    cnz[nn] = hgt / d
+                    cdl[nn] = R - d
+                    cid[nn] = SHEET
+                    nn += 1
+        if too_many or nn >= MAXC:
             status = ST_ERROR
-            err = -nc
+            err = ERR_CONTACTS
             break
-        cur_is_a = not cur_is_a
-        n_old = nc
-        for k in range(3):
-            a[k] = force[k] / m + g[k]
-            al[k] = torque[k] / inertia
-            v[k] = vh[k] + 0.5 * dt * a[k]
-            w[k] = wh[k] + 0.5 * dt * al[k]
+        had = nc
+        old = cur
+        new = 1 - cur
+        fx = 0.0
+        fy = 0.0
+        fz = 0.0
+        tx = 0.0
+        ty = 0.0
+        tz = 0.0
+        worst = 0.0
+        t_now = step * dt
+        for c in range(nn):
+            pid = cid[c]
+            is_new = True
+            xx = 0.0
+            xy = 0.0
+            xz = 0.0
+            for q in range(n_old):
+                if tab_id[old, q] == pid:
+                    is_new = False
+                    xx = tab_xi[old, q, 0]
+                    xy = tab_xi[old, q, 1]
+                    xz = tab_xi[old, q, 2]
+                    break
+            delta = cdl[c]
+            if delta > worst:
+                worst = delta
+                worst_id = pid
+            cfx, cfy, cfz, ctx, cty, ctz, xx, xy, xz = _contact_force(
+                cnx[c], cny[c], cnz[c], delta, is_new, ux, uy, uz, uwx, uwy, uwz, hx, hy, hz,
+                hwx, hwy, hwz, xx, xy, xz, R, k, eta, kt, etat, mu, law, clip, dts)
+            fx += cfx
+            fy += cfy
+            fz += cfz
+            tx += ctx
+            ty += cty
+            tz += ctz
+            tab_id[new, c] = pid
+            tab_xi[new, c, 0] = xx
+            tab_xi[new, c, 1] = xy
+            tab_xi[new, c, 2] = xz
+            if is_new:
+                if pid >= BASE:
+                    n_coll += 1
+                if n_e < ne_cap:
+                    events[n_e, 0] = t_now
+                    events[n_e, 1] = px
+                    events[n_e, 2] = pid
+                    n_e += 1
+                elif ne_cap > 0:
+                    overflow = 1
+        cur = new
+        n_old = nn
+        nc = nn
+        ax = fx / m + gxx
+        ay = fy / m + gyy
+        az = fz / m + gzz
+        alx = tx / inertia
+        aly = ty / inertia
+        alz = tz / inertia
+
+        if first:
+            first = False
+            if every > 0 and ns_cap > 0:
+                samples[0, 0] = 0.0
+                samples[0, 1] = px
+                samples[0, 2] = py
+                samples[0, 3] = pz
+                samples[0, 4] = vx
+                samples[0, 5] = vy
+                samples[0, 6] = vz
+                samples[0, 7] = wx
+                samples[0, 8] = wy
+                samples[0, 9] = wz
+                n_s = 1
+                next_sample = every
+            continue
+
+        hdt = 0.5 * dt
+        vx = hx + hdt * ax
+        vy = hy + hdt * ay
+        vz = hz + hdt * az
+        wx = hwx + hdt * alx
+        wy = hwy + hdt * aly
+        wz = hwz + hdt * alz
         if nc > 0:
             contact_steps += 1
         else:
             free_steps += 1
             air_steps += 1
-        t_now = step * dt
-        for q in range(int(errinfo[2])):
-            if newc[q] >= BASE:
-                n_coll += 1
-            if n_e < ne_cap:
-                events[n_e, 0] = t_now
-                events[n_e, 1] = p[0]
-                events[n_e, 2] = newc[q]
-                n_e += 1
-            elif ne_cap > 0:
-                ires[R_OVERFLOW] = 1
         if had > 0 and nc == 0:
-            takeoff_x = p[0]
-        if nf_cap > 0:
-            if had > 0 and nc == 0:
-                takeoff_t = t_now
-                takeoff_x = p[0]
-            elif had == 0 and nc > 0:
-                if n_f < nf_cap:
-                    flights[n_f, 0] = takeoff_t
-                    flights[n_f, 1] = t_now
-                    flights[n_f, 2] = p[0] - takeoff_x
-                    n_f += 1
-                else:
-                    ires[R_OVERFLOW] = 1
-        if not (p[0] == p[0] and p[1] == p[1] and p[2] == p[2] and v[0] == v[0] and v[1] == v[1]
-                and v[2] == v[2] and w[0] == w[0] and w[1] == w[1] and w[2] == w[2]):
+            takeoff_t = t_now
+            takeoff_x = px
+        elif had == 0 and nc > 0 and nf_cap > 0:
+            if n_f < nf_cap:
+                flights[n_f, 0] = takeoff_t
+                flights[n_f, 1] = t_now
+                flights[n_f, 2] = px - takeoff_x
+                n_f += 1
+            else:
+                overflow = 1
+        if not (px == px and py == py and pz == pz and vx == vx and vy == vy and vz == vz
+                and wx == wx and wy == wy and wz == wz):
             status = ST_ERROR
             err = ERR_NAN
             break
-        if errinfo[0] > omax:
+        if worst > omax:
             status = ST_ERROR
             err = ERR_OVERLAP
             break
         if every > 0 and step == next_sample and n_s < ns_cap:
             samples[n_s, 0] = t_now
-            for k in range(3):
-                samples[n_s, 1 + k] = p[k]
-                samples[n_s, 4 + k] = v[k]
-                samples[n_s, 7 + k] = w[k]
+            samples[n_s, 1] = px
+            samples[n_s, 2] = py
+            samples[n_s, 3] = pz
+            samples[n_s, 4] = vx
+            samples[n_s, 5] = vy
+            samples[n_s, 6] = vz
+            samples[n_s, 7] = wx
+            samples[n_s, 8] = wy
+            samples[n_s, 9] = wz
             n_s += 1
             next_sample += every
         if stop_rule:
-            if v[0] * v[0] + v[1] * v[1] + v[2] * v[2] < vstop2:
+            if vx * vx + vy * vy + vz * vz < vstop2:
                 rest += 1
                 if rest >= rest_need:
                     status = ST_TRAPPED
                     break
             else:
                 rest = 0
-            if p[0] > lplane:
+            if px > lplane:
                 status = ST_ESCAPED
                 break
         if step >= nmax:
@@ -620,13 +627,14 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
     ires[R_NSAMP] = n_s
     ires[R_NEV] = n_e
     ires[R_NFL] = n_f
-    fres[Q_X] = p[0]
-    fres[Q_Y] = p[1]
-    fres[Q_Z] = p[2]
-    fres[Q_ERRVAL] = errinfo[0]
-    fres[Q_ERRPARTNER] = errinfo[1]
-    fres[Q_TAKEOFF_X] = takeoff_x
+    ires[R_OVERFLOW] = overflow
     ires[R_NC_END] = nc
+    fres[Q_X] = px
+    fres[Q_Y] = py
+    fres[Q_Z] = pz
+    fres[Q_ERRVAL] = worst / R
+    fres[Q_ERRPARTNER] = worst_id
+    fres[Q_TAKEOFF_X] = takeoff_x
 
 
 @njit(cache=True, parallel=True)

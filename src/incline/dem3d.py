@@ -197,7 +197,7 @@ def _bed_grid(bed):
     return _GRIDS[key]
 
 
-def _setup(bed, D, theta_deg, params, t_max, sample_every, stop_rule):
+def _setup(bed, D, theta_deg, params, t_max, sample_every, stop_rule, jumps=True):
     if not (isinstance(D, (int, float, np.floating)) and D > 0 and math.isfinite(D)):
         raise ValueError(f"dem3d: ball diameter D={D!r} must be a positive number (m)")
     if not math.isfinite(theta_deg):
@@ -244,6 +244,7 @@ def _setup(bed, D, theta_deg, params, t_max, sample_every, stop_rule):
     ip[K.I_NY] = grid["ny"]
     ip[K.I_SAMPLE_EVERY] = sample_every
     ip[K.I_STOP_RULE] = int(bool(stop_rule))
+    ip[K.I_JUMPS] = int(bool(jumps))
     reach = R + grid["rmax"] + skin
     span = int(math.ceil(2.0 * reach / min(grid["cx"], grid["cy"]))) + 2
     ip[K.I_LISTCAP] = max(16, span * span * max(grid["occupancy"], 1))
@@ -288,7 +289,8 @@ def launch_state(bed, D, V_i, y, params=None, theta_deg=0.0):
 
 # --- public API ----------------------------------------------------------------------------------
 
-def trace(bed, D, theta_deg, pos, vel, omega, params=None, t_max=None, sample_dt=1e-3, stop_rule=True):
+def trace(bed, D, theta_deg, pos, vel, omega, params=None, t_max=None, sample_dt=1e-3, stop_rule=True,
+          jumps=True):
     """One ball's trajectory from an arbitrary state, sampled every sample_dt (rounded to whole steps).
 
     Returns a Dataset with x, y, z, vx, vy, vz, wx, wy, wz on `time` (y unwrapped across the periodic
@@ -297,13 +299,14 @@ def trace(bed, D, theta_deg, pos, vel, omega, params=None, t_max=None, sample_dt
     attrs small_bounce_time (end of the last flight at least R long, when contacts follow it; 0 if no
     flight is that long; NaN if the run ends in such a flight), status, stop_time, stop_distance,
     error_reason. With stop_rule the run ends as run_batch's do (trapped, escaped or t_max).
+    jumps=False steps through flights too (for checks and benchmarks; same trajectory, slower).
     """
     params = params or Params()
     t_max = params.t_max if t_max is None else float(t_max)
     p0, v0, w0 = _vec3(pos, "pos"), _vec3(vel, "vel"), _vec3(omega, "omega")
     dt = params.time_step
     every = max(1, int(round(sample_dt / dt)))
-    grid, fp, ip = _setup(bed, D, theta_deg, params, t_max, every, stop_rule)
+    grid, fp, ip = _setup(bed, D, theta_deg, params, t_max, every, stop_rule, jumps)
     nmax = int(ip[K.I_NMAX])
     ns = nmax // every + 2
     ne, nf = 4096, 4096
@@ -365,7 +368,7 @@ def _launch_arrays(bed, D, theta_deg, V_i, ys, params):
 
 
 def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None, chunk=None,
-              diagnostics=False):
+              diagnostics=False, jumps=True):
     """Per-ball records of n_balls launched from the sheet's edge at V_i, at random y drawn from seed.
 
     seed: int or numpy.random.SeedSequence. Balls are independent (numba prange over balls), so the
@@ -381,7 +384,7 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
     rng = np.random.default_rng(seed)
     width = float(bed.attrs["width"])
     ys = rng.uniform(0.0, width, n_balls)
-    grid, fp, ip = _setup(bed, D, theta_deg, params, params.t_max, 0, True)
+    grid, fp, ip = _setup(bed, D, theta_deg, params, params.t_max, 0, True, jumps)
     p0, v0, w0 = _launch_arrays(bed, D, theta_deg, V_i, ys, params)
     ires = np.zeros((n_balls, K.N_IRES), dtype=np.int64)
     fres = np.zeros((n_balls, K.N_FRES))
