@@ -201,14 +201,6 @@ def labelled(handles):
     return [h for h in handles if h is not None and not str(h.get_label()).startswith("_")]
 
 
-def fmt_pm(value, err, digits=2):
-    if not np.isfinite(value):
-        return "n/a"
-    if not np.isfinite(err):
-        return f"{value:.{digits}g}"
-    return f"{value:.{digits}g} ± {err:.1g}"
-
-
 def trapped_distances(cube, **sel):
     """stop_distance (m) of the trapped balls at one point, and the count of the others."""
     point = cube.sel(sel)

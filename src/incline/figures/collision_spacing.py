@@ -1,12 +1,15 @@
 """Fig. 10 (`fldist`): distance covered between successive collisions vs time, one panel per run.
 
 Long jumps early on collapse to a regular pattern of small bounces and rolling; the time after which
-bounces stay below a ball radius (the trace's small_bounce_time) is marked.
+bounces stay below a ball radius (the trace's small_bounce_time) is marked. A collision is a contact
+that begins with a grain or the base; contacts with the launch sheet are left out.
 """
 import numpy as np
 
 from incline.figures._common import MM, new_figure, no_data, styled, values
 from incline.figures._traces import launch_label, run_title, small_bounce_time
+
+SHEET = -2   # collision_grain of a contact with the smooth launch sheet (docs/data_model.md)
 
 
 @styled
@@ -22,6 +25,9 @@ def plot(traces, log=True):
         trace = traces[k]
         t = values(trace["collision_time"])
         x = values(trace["collision_x"])
+        if "collision_grain" in trace:   # contacts with the launch sheet (-2) are not on the plane
+            on_plane = values(trace["collision_grain"]) != SHEET
+            t, x = t[on_plane], x[on_plane]
         order = np.argsort(t, kind="stable")
         t, x = t[order], x[order]
         dx = np.diff(x) * MM
