@@ -201,3 +201,18 @@ def test_bds2d_title_names_the_stochastic_model():
     fig = baselines.render("fig03", DATA)
     assert "stochastic model" in fig.axes[0].get_title()
     assert "stochastic model" not in baselines.render("fig02", DATA).axes[0].get_title()
+
+
+def test_captions_are_valid_rst():
+    """Every report caption renders (Jinja, then docutils, as snakemake --report does) without warnings."""
+    docutils_core = pytest.importorskip("docutils.core")
+    jinja2 = pytest.importorskip("jinja2")
+    from types import SimpleNamespace
+
+    snakemake = SimpleNamespace(wildcards=SimpleNamespace(bed="sand", fig="fig01"), config={})
+    for path in sorted((ROOT / "workflow" / "report").glob("*.rst")):
+        text = jinja2.Template(path.read_text()).render(snakemake=snakemake)
+        warnings = io.StringIO()
+        docutils_core.publish_parts(text, writer_name="html",
+                                    settings_overrides={"warning_stream": warnings, "report_level": 1})
+        assert warnings.getvalue() == "", f"{path.name}: {warnings.getvalue()}"

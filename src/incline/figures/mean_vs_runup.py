@@ -6,9 +6,9 @@ lacks V_l, a or V_min, j is the SE-weighted mean of L̃ − V²/2K over the line
 """
 import numpy as np
 
-from incline.figures._common import (CM, LMEAN, XI, D_label, engine_title, intercept_of_linear_part, launch_speed,
-                                     marker_for_D, marker_kw, new_figure, pick, point_errorbars, scalar,
-                                     styled, values)
+from incline.figures._common import (CM, LMEAN, XI, D_label, engine_title, intercept_of_linear_part,
+                                     launch_speed, marker_for_D, marker_kw, new_figure, pick,
+                                     point_errorbars, scalar, styled, values)
 from incline.launch import runup_from_speed
 
 
