@@ -213,6 +213,6 @@ def test_captions_are_valid_rst():
     for path in sorted((ROOT / "workflow" / "report").glob("*.rst")):
         text = jinja2.Template(path.read_text()).render(snakemake=snakemake)
         warnings = io.StringIO()
-        docutils_core.publish_parts(text, writer_name="html",
+        docutils_core.publish_parts(text, writer="html",
                                     settings_overrides={"warning_stream": warnings, "report_level": 1})
         assert warnings.getvalue() == "", f"{path.name}: {warnings.getvalue()}"
