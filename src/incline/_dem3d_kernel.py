@@ -241,8 +241,8 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
     """
     dt = fp[F_DT]
     R = fp[F_R]
-    m = fp[F_M]
-    inertia = fp[F_I]
+    inv_m = 1.0 / fp[F_M]
+    inv_i = 1.0 / fp[F_I]
     gxx = fp[F_GX]
     gyy = fp[F_GY]
     gzz = fp[F_GZ]
@@ -529,12 +529,12 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
         cur = new
         n_old = nn
         nc = nn
-        ax = fx / m + gxx
-        ay = fy / m + gyy
-        az = fz / m + gzz
-        alx = tx / inertia
-        aly = ty / inertia
-        alz = tz / inertia
+        ax = fx * inv_m + gxx
+        ay = fy * inv_m + gyy
+        az = fz * inv_m + gzz
+        alx = tx * inv_i
+        aly = ty * inv_i
+        alz = tz * inv_i
 
         if first:
             first = False

@@ -259,3 +259,53 @@ def test_params_accept_dt_from_config_rounding():
     """dt = t_c × 0.02 rounds above t_c/50 in floating point; it is still the allowed step."""
     assert dem3d.Params(t_c=5e-5, dt=5e-5 * 0.02).time_step == 5e-5 * 0.02
     assert dem3d.Params(t_c=4e-5).time_step == pytest.approx(8e-7)
+
+
+# --- flights, the sheet, traces -------------------------------------------------------------------
+
+def test_ballistic_jumps_match_stepping(small_bed):
+    """Jumping a flight's exact parabola gives the trajectory stepping gives, to rounding."""
+    params = dem3d.Params()
+    pos, vel, omega = dem3d.launch_state(small_bed, 2e-3, 0.15, 0.004, params, 3.0)
+    runs = [dem3d.trace(small_bed, 2e-3, 3.0, pos, vel, omega, params, t_max=0.02, sample_dt=1e-4,
+                        jumps=j) for j in (True, False)]
+    jumped, stepped = runs
+    assert jumped.attrs["n_jumps"] > 0 and stepped.attrs["n_jumps"] == 0
+    n = min(5, jumped.sizes["collision"])
+    assert n >= 3
+    np.testing.assert_array_equal(jumped.collision_grain.values[:n], stepped.collision_grain.values[:n])
+    np.testing.assert_allclose(jumped.collision_time.values[:n], stepped.collision_time.values[:n],
+                               atol=1.5e-6)
+    upto = jumped.time.values <= jumped.collision_time.values[n - 1]
+    np.testing.assert_allclose(jumped.x.values[upto], stepped.x.values[upto], atol=1e-9)
+    np.testing.assert_allclose(jumped.z.values[upto], stepped.z.values[upto], atol=1e-9)
+
+
+def test_run_up_on_the_sheet_gives_launch_speed():
+    """Rolling from rest down X_i of the smooth sheet reaches V_i = sqrt((10/7) g X_i sin θ) at its edge."""
+    from incline import launch
+    theta, Xi = 3.0, 0.01
+    bed = beds.make_bed([0.01], [0.005], [0.25e-3], length=0.02, width=0.01)
+    top = bed.attrs["top_height"]
+    ds = dem3d.trace(bed, 2 * R, theta, [-Xi, 0.005, top + R - 1e-9], [0, 0, 0], [0, 0, 0],
+                     dem3d.Params(), t_max=0.4, sample_dt=1e-4, stop_rule=False)
+    i = int(np.argmax(ds.x.values >= 0.0))
+    assert i > 0
+    assert float(ds.vx[i]) == pytest.approx(launch.speed_from_runup(Xi, theta), rel=0.01)
+
+
+def test_trace_record_and_small_bounces(small_bed):
+    """A launched trace has its variables, collisions with grains, and a small-bounce time inside the run."""
+    params = dem3d.Params(t_max=3.0)
+    pos, vel, omega = dem3d.launch_state(small_bed, 2e-3, 0.2, 0.004, params, 2.0)
+    ds = dem3d.trace(small_bed, 2e-3, 2.0, pos, vel, omega, params, sample_dt=1e-3)
+    for name in ("x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "collision_time", "collision_x",
+                 "collision_grain"):
+        assert name in ds and ds[name].attrs["units"]
+    assert ds.sizes["collision"] > 5
+    assert np.all(np.diff(ds.collision_time.values) >= 0)
+    sbt = ds.attrs["small_bounce_time"]
+    assert math.isnan(sbt) or 0.0 <= sbt <= float(ds.time[-1])
+    big = ds.flight_length.values >= R
+    if big.any() and not math.isnan(sbt):
+        assert np.all(ds.flight_length.values[ds.flight_start.values >= sbt] < R)

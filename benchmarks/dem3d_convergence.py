@@ -1,0 +1,55 @@
+"""dem3d: does the stop-distance distribution depend on t_c or dt? (issue 3, DESIGN §4)
+
+Run:  python benchmarks/dem3d_convergence.py [--balls 200] [--theta 2.0] [--D 2e-3] [--Xi 0.002]
+Three batches at one reference point on a sand bed (beds.generate: r 0.20–0.25 mm, fraction 0.8,
+0.3 m × 0.02 m, seed 1): the default (t_c = 5e-5 s, dt = t_c/50), t_c halved (dt = t_c/50 with it),
+and dt halved (t_c kept). Each batch draws its launch positions from its own seed, so the samples are
+independent, as the two-sample Kolmogorov–Smirnov and Anderson–Darling tests assume. Escaped balls
+are censored at the plane's end in every batch alike, which leaves both tests valid.
+A p-value above 0.05 says the change is invisible at this sample size.
+"""
+import argparse
+import time
+
+import numpy as np
+from scipy import stats
+
+from incline import beds, dem3d, launch
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--balls", type=int, default=200)
+    ap.add_argument("--theta", type=float, default=2.0)
+    ap.add_argument("--D", type=float, default=2e-3)
+    ap.add_argument("--Xi", type=float, default=0.002)
+    args = ap.parse_args()
+    bed = beds.generate(0.3, 0.02, 0.20e-3, 0.25e-3, 0.8, 1)
+    V = launch.speed_from_runup(args.Xi, args.theta)
+    base = dem3d.Params(t_max=20.0)
+    variants = {
+        "default (t_c=5e-5, dt=t_c/50)": base,
+        "t_c halved (2.5e-5, dt=t_c/50)": dem3d.Params(t_c=base.t_c / 2, t_max=20.0),
+        "dt halved (t_c=5e-5, dt=t_c/100)": dem3d.Params(dt=base.time_step / 2, t_max=20.0),
+    }
+    print(f"# D={args.D * 1e3:g} mm, theta={args.theta:g} deg, X_i={args.Xi * 100:g} cm, "
+          f"V_i={V * 100:.2f} cm/s, {args.balls} balls per batch, sand bed {bed.sizes['grain']} grains")
+    samples = {}
+    for i, (name, params) in enumerate(variants.items()):
+        t0 = time.time()
+        ds = dem3d.run_batch(bed, args.D, args.theta, V, args.balls, np.random.SeedSequence(100 + i), params)
+        L = ds.stop_distance.values
+        fates = np.bincount(ds.status.values, minlength=4).tolist()
+        samples[name] = L
+        print(f"{name:34s} median L {np.median(L) * 100:6.2f} cm, mean {np.mean(L) * 100:6.2f} cm, "
+              f"sd {np.std(L) * 100:5.2f} cm, trapped/escaped/timeout/error {fates}, {time.time() - t0:.0f} s wall")
+    ref = samples[next(iter(variants))]
+    for name in list(variants)[1:]:
+        ks = stats.ks_2samp(ref, samples[name])
+        ad = stats.anderson_ksamp([ref, samples[name]])
+        print(f"default vs {name:34s} KS D={ks.statistic:.3f} p={ks.pvalue:.3f};  "
+              f"AD stat={ad.statistic:.3f} p~{ad.pvalue:.3f} (capped to [0.001, 0.25])")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,108 @@
+"""dem3d speed: ns per step in contact and in flight, wall s per simulated ball-second, s per ball.
+
+Run:  python benchmarks/dem3d_speed.py [--balls 8] [--repeat 3] [--quick]
+Times are CPU seconds of this process (time.process_time), best of --repeat, one numba thread; on a
+shared machine wall time is noisier. The first call of each kernel compiles (cached on disk), so
+every case is run once before it is timed.
+
+Cases
+- contact: a 2 mm ball rolling on the flat base at 2° (one contact every step), and resting in a
+  three-grain pocket (three contacts every step);
+- flight: a 2 mm elastic ball bouncing 5 mm high over the sand bed, stepped (jumps off: the cost of an
+  airborne step) and jumped (the cost per simulated airborne step with exact ballistic jumps);
+- reference points (DESIGN/issue 3): D=2 mm, θ=3.5°, X_i=0.2 cm on sand; D=10.3 mm, θ=2°,
+  X_i=10.5 cm on sand; D=5 mm, θ=1°, V_i=30 cm/s on the md bed (1 mm grains). Beds: beds.generate
+  (sand r 0.20–0.25 mm, md r 0.5 mm, fraction 0.8, 0.3 m × 0.02 m).
+"""
+import argparse
+import math
+import time
+
+import numba
+import numpy as np
+
+from incline import beds, dem3d, launch
+
+
+def best(f, repeat):
+    out, t_best = None, math.inf
+    for _ in range(repeat):
+        t0 = time.process_time()
+        out = f()
+        t_best = min(t_best, time.process_time() - t0)
+    return t_best, out
+
+
+def pocket_bed(r=0.5e-3):
+    s3 = math.sqrt(3)
+    gx = 0.005 + np.array([r / s3, r / s3, -2 * r / s3])
+    gy = 0.005 + np.array([r, -r, 0.0])
+    return beds.make_bed(gx, gy, [r, r, r], length=0.02, width=0.01)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--balls", type=int, default=8)
+    ap.add_argument("--repeat", type=int, default=3)
+    ap.add_argument("--length", type=float, default=0.3)
+    args = ap.parse_args()
+    numba.set_num_threads(1)
+    R = 1e-3
+    P = dem3d.Params()
+    print(f"# dem3d speed, one thread, CPU time best of {args.repeat}; dt = {P.time_step:g} s")
+
+    empty = beds.make_bed([], [], [], length=10.0, width=0.02)
+    roll = lambda: dem3d.trace(empty, 2 * R, 2.0, [0.01, 0.01, R - 1e-9], [0, 0, 0], [0, 0, 0], P,
+                               t_max=1.0, sample_dt=1.0, stop_rule=False)
+    roll()
+    t, ds = best(roll, args.repeat)
+    print(f"contact, rolling on the base (1 contact):      {t / ds.attrs['n_contact_steps'] * 1e9:7.1f} ns/step")
+    pb = pocket_bed()
+    h = math.sqrt((R + 0.5e-3) ** 2 - 4 * 0.5e-3**2 / 3)
+    rest = lambda: dem3d.trace(pb, 2 * R, 1.0, [0.005, 0.005, 0.5e-3 + h], [0, 0, 0], [0, 0, 0], P,
+                               t_max=1.0, sample_dt=1.0, stop_rule=False)
+    rest()
+    t, ds = best(rest, args.repeat)
+    print(f"contact, resting in a pocket (3 contacts):     {t / ds.attrs['n_contact_steps'] * 1e9:7.1f} ns/step")
+
+    t0 = time.process_time()
+    sand = beds.generate(args.length, 0.02, 0.20e-3, 0.25e-3, 0.8, 1)
+    md = beds.generate(args.length, 0.02, 0.5e-3, 0.5e-3, 0.8, 2)
+    print(f"# beds: sand {sand.sizes['grain']} grains, md {md.sizes['grain']} grains "
+          f"({time.process_time() - t0:.1f} s to generate)")
+
+    top = sand.attrs["top_height"]
+    elastic = dem3d.Params(e_n=1.0, mu=0.0)
+    for jumps in (False, True):
+        hop = lambda: dem3d.trace(sand, 2 * R, 0.0, [0.15, 0.01, top + R + 5e-3], [0, 0.05, 0], [0, 0, 0],
+                                  elastic, t_max=0.5, sample_dt=1.0, stop_rule=False, jumps=jumps)
+        hop()
+        t, ds = best(hop, args.repeat)
+        a = ds.attrs
+        air = a["n_free_steps"] + a["n_jumped_steps"]
+        # the contact steps of these bounces are charged at the pocket's rate measured above
+        label = "jumped " if jumps else "stepped"
+        print(f"flight, {label} (bouncing 5 mm high, e=1):    {t / air * 1e9:7.2f} ns per airborne step "
+              f"({a['n_contact_steps']} contact steps, {a['n_jumps']} jumps, {air} airborne steps)")
+
+    points = [("sand", sand, 2.0e-3, 3.5, launch.speed_from_runup(0.002, 3.5), "X_i=0.2 cm"),
+              ("sand", sand, 10.3e-3, 2.0, launch.speed_from_runup(0.105, 2.0), "X_i=10.5 cm"),
+              ("md", md, 5.0e-3, 1.0, 0.30, "V_i=30 cm/s")]
+    print("# reference points: s per ball (CPU), wall s per simulated ball-second, ns per step, fates")
+    for name, bed, D, theta, V, label in points:
+        P = dem3d.Params(t_max=20.0)
+        dem3d.run_batch(bed, D, theta, V, 1, 0, P)
+        t, ds = best(lambda: dem3d.run_batch(bed, D, theta, V, args.balls, 1, P, diagnostics=True), 1)
+        n = args.balls
+        sim = float(ds.stop_time.sum())
+        steps = int(ds.n_steps.sum())
+        contact = int(ds.n_contact_steps.sum())
+        fates = np.bincount(ds.status.values, minlength=4)
+        print(f"{name:4s} D={D * 1e3:5.1f} mm θ={theta:3.1f}° {label:12s} V_i={V * 100:5.1f} cm/s: "
+              f"{t / n:7.3f} s/ball, {t / sim:7.4f} s per ball-second, {t / steps * 1e9:6.1f} ns/step "
+              f"(contact {contact / steps:.0%} of steps), mean L {float(ds.stop_distance.mean()) * 100:5.1f} cm, "
+              f"trapped/escaped/timeout/error {fates.tolist()}")
+
+
+if __name__ == "__main__":
+    main()
