@@ -35,8 +35,18 @@ TOL = 2.0
 PAPER_IDS = [f"fig{n:02d}" for n in range(1, 13)]
 
 
+_RENDERED = {}
+
+
+def rendered(fig_id):
+    """Figure fig_id drawn once from the test data per session (the baseline and label tests share it)."""
+    if fig_id not in _RENDERED:
+        _RENDERED[fig_id] = baselines.render(fig_id, DATA)
+    return _RENDERED[fig_id]
+
+
 def render_png(fig_id, path):
-    figures.save(baselines.render(fig_id, DATA), path)
+    figures.save(rendered(fig_id), path)
     return path
 
 
@@ -50,6 +60,27 @@ def test_figure_matches_baseline(fig_id):
     shutil.copyfile(expected, RESULTS / f"{fig_id}-expected.png")
     failure = compare_images(str(RESULTS / f"{fig_id}-expected.png"), str(actual), tol=TOL)
     assert failure is None, failure
+
+
+# The paper's units on the axes: figure id -> (x label contains, y label contains), first panel.
+AXIS_UNITS = {
+    "fig01": ("L (mm)", "balls"), "fig02": ("θ (degree)", "α (cm⁻¹)"), "fig03": ("θ (degree)", "α (cm⁻¹)"),
+    "fig04": ("θ (degree)", "(cm)"), "fig05": ("θ (degree)", "(cm)"), "fig06": ("L (cm)", "balls"),
+    "fig07": ("X_i$ (cm)", "(cm)"), "fig08": ("V_i$ (cm/s)", "(cm)"), "fig09": ("(µJ)", "(cm)"),
+    "fig10": ("", "Δx (mm)"), "fig11": ("t (s)", "(cm)"), "fig12": ("t (s)", "(cm/s)"),
+    "regime_map": ("D (mm)", "θ (degree)"), "bed": ("(mm)", "(mm)"),
+}
+
+
+@pytest.mark.parametrize("fig_id", list(figures.FIGURES))
+def test_axes_speak_paper_units(fig_id):
+    """Axis labels carry the paper's units (mm, cm, degree, cm/s, cm⁻¹), and every data panel a legend
+    or a colour bar where it shows more than one thing."""
+    ax = rendered(fig_id).axes[0]
+    x_unit, y_unit = AXIS_UNITS[fig_id]
+    assert x_unit in ax.get_xlabel() and y_unit in ax.get_ylabel(), (ax.get_xlabel(), ax.get_ylabel())
+    if fig_id != "bed":
+        assert ax.get_legend() is not None
 
 
 def test_a_changed_figure_fails(tmp_path):
