@@ -3,7 +3,7 @@ from incline.figures import FIGURES
 
 FIGURE_DIR = Path(SRC, "figures")
 FIGURE_SHARED = sorted(str(p) for p in FIGURE_DIR.iterdir()
-                       if p.suffix in (".py", ".mplstyle") and p.stem not in FIGURES.values())
+                       if p.suffix in (".py", ".mplstyle") and p.stem not in (*FIGURES.values(), "baselines"))
 
 
 def figure_code(module):
