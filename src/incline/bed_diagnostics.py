@@ -26,7 +26,8 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
     - roughness along the slope: `transect_gap` on `gap`, the lengths of the uncovered stretches along
       `n_transects` lines of constant y, and `line_coverage`, the covered share of those lines (the
       1D coverage a ball rolling straight downhill meets).
-    attrs: n_grains, mean Delaunay neighbours, mean near-contacts (pairs with a gap below
+    attrs: n_grains, psi6_local_mean, psi6_ordered_share (share of grains with |ψ6| > 0.9, locally
+    hexagonal), mean Delaunay neighbours, mean near-contacts (pairs with a gap below
     `contact_gap` mean diameters), max_overlap (m; largest r_i + r_j - d over pairs and periodic
     images, negative when every pair has a gap), min_gap, max_wall_overlap (m), radius mean and
     coefficient of variation, top-height mean and standard deviation (m), and the same summary of the
@@ -92,6 +93,7 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
             fraction=fraction,
             psi6_global=psi6_global,
             psi6_local_mean=float(np.mean(psi6)),
+            psi6_ordered_share=float(np.mean(psi6 > 0.9)),
             mean_delaunay_neighbours=mean_neighbours,
             mean_near_contacts=float(contacts),
             contact_gap=f"{contact_gap} mean diameters",

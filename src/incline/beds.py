@@ -149,37 +149,11 @@ def _radii(rng, area, r_min, r_max):
 
 
 @njit(cache=True)
-def _pair(i, j, x, y, r, width, fx, fy, acc):
-    ddx = x[j] - x[i]
-    ddy = y[j] - y[i]
-    if ddy > 0.5 * width:
-        ddy -= width
-    elif ddy < -0.5 * width:
-        ddy += width
-    reach = r[i] + r[j]
-    d2 = ddx * ddx + ddy * ddy
-    if d2 < reach * reach:
-        d = np.sqrt(d2)
-        h = reach - d
-        acc[0] += 0.5 * h * h
-        acc[1] = max(acc[1], h)
-        if d > 0:
-            ux = ddx / d
-            uy = ddy / d
-        else:
-            ux = 1.0
-            uy = 0.0
-        fx[i] -= h * ux
-        fy[i] -= h * uy
-        fx[j] += h * ux
-        fy[j] += h * uy
-
-
-@njit(cache=True)
 def _forces(x, y, r, length, width, cell, fx, fy):
     """Harmonic soft-disk and wall forces through a cell list; returns (energy, largest overlap).
 
-    Each pair is visited once: a cell meets itself and four of its eight neighbours.
+    Grains are copied into cell order so that the pair loop reads memory in sequence; each pair is
+    visited once (a cell meets itself and four of its eight neighbours). y must lie in [0, width).
     """
     n = x.size
     nx = max(1, int(length / cell))
@@ -190,52 +164,98 @@ def _forces(x, y, r, length, width, cell, fx, fy):
     start = np.zeros(nx * ny + 1, np.int64)
     for i in range(n):
         ix = min(max(int(x[i] / length * nx), 0), nx - 1)
-        iy = min(int((y[i] % width) / width * ny), ny - 1)
+        iy = min(int(y[i] / width * ny), ny - 1)
         home[i] = ix * ny + iy
         start[home[i] + 1] += 1
     for c in range(nx * ny):
         start[c + 1] += start[c]
     fill = start[:-1].copy()
     members = np.empty(n, np.int64)
+    px = np.empty(n)
+    py = np.empty(n)
+    pr = np.empty(n)
     for i in range(n):
-        members[fill[home[i]]] = i
+        a = fill[home[i]]
+        members[a] = i
+        px[a] = x[i]
+        py[a] = y[i]
+        pr[a] = r[i]
         fill[home[i]] += 1
-    acc = np.zeros(2)
-    for i in range(n):
-        fx[i] = 0.0
-        fy[i] = 0.0
-        h = r[i] - x[i]
-        if h > 0:
-            fx[i] += h
-            acc[0] += 0.5 * h * h
-            acc[1] = max(acc[1], h)
-        h = x[i] + r[i] - length
-        if h > 0:
-            fx[i] -= h
-            acc[0] += 0.5 * h * h
-            acc[1] = max(acc[1], h)
+    gx = np.zeros(n)
+    gy = np.zeros(n)
+    energy = 0.0
+    worst = 0.0
+    half = 0.5 * width
     for ix in range(nx):
         for iy in range(ny):
             c = ix * ny + iy
-            for a in range(start[c], start[c + 1]):
-                i = members[a]
-                for b in range(a + 1, start[c + 1]):
-                    _pair(i, members[b], x, y, r, width, fx, fy, acc)
-                for k in range(4):
-                    if ny == 1:
-                        if k > 0:
-                            break
-                        jx, jy = ix + 1, 0
-                    elif k == 0:
-                        jx, jy = ix, (iy + 1) % ny
-                    else:
-                        jx, jy = ix + 1, (iy + k - 2) % ny
-                    if jx >= nx:
-                        continue
-                    d = jx * ny + jy
-                    for b in range(start[d], start[d + 1]):
-                        _pair(i, members[b], x, y, r, width, fx, fy, acc)
-    return acc[0], acc[1]
+            c0 = start[c]
+            c1 = start[c + 1]
+            for k in range(5):
+                if k == 0:
+                    d = c
+                elif ny == 1:
+                    if k > 1:
+                        break
+                    d = c + 1 if ix + 1 < nx else -1
+                elif k == 1:
+                    d = ix * ny + (iy + 1) % ny
+                else:
+                    d = (ix + 1) * ny + (iy + k - 3) % ny if ix + 1 < nx else -1
+                if d < 0:
+                    continue
+                d0 = start[d]
+                d1 = start[d + 1]
+                for a in range(c0, c1):
+                    xa = px[a]
+                    ya = py[a]
+                    ra = pr[a]
+                    fxa = 0.0
+                    fya = 0.0
+                    b0 = a + 1 if k == 0 else d0
+                    for b in range(b0, d1):
+                        ddx = px[b] - xa
+                        ddy = py[b] - ya
+                        if ddy > half:
+                            ddy -= width
+                        elif ddy < -half:
+                            ddy += width
+                        reach = ra + pr[b]
+                        d2 = ddx * ddx + ddy * ddy
+                        if d2 < reach * reach:
+                            dist = np.sqrt(d2)
+                            h = reach - dist
+                            energy += 0.5 * h * h
+                            if h > worst:
+                                worst = h
+                            if dist > 0:
+                                ux = ddx / dist
+                                uy = ddy / dist
+                            else:
+                                ux = 1.0
+                                uy = 0.0
+                            fxa -= h * ux
+                            fya -= h * uy
+                            gx[b] += h * ux
+                            gy[b] += h * uy
+                    gx[a] += fxa
+                    gy[a] += fya
+    for a in range(n):
+        i = members[a]
+        f = gx[a]
+        h = pr[a] - px[a]
+        if h > 0:
+            f += h
+            energy += 0.5 * h * h
+            worst = max(worst, h)
+        h = px[a] + pr[a] - length
+        if h > 0:
+            f -= h
+            energy += 0.5 * h * h
+            worst = max(worst, h)
+        fx[i] = f
+        fy[i] = gy[a]
+    return energy, worst
 
 
 @njit(cache=True)
