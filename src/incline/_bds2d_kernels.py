@@ -663,7 +663,7 @@ def _extend(gx, gr, n_all, state, x_end, x_need, x_total, offset, r_min, r_max, 
 
 @njit(cache=True)
 def _simulate(seed, offset, fixed_x, fixed_r, r_min, r_max, fraction, length, R, hs, theta, V_i,
-              e_n, mu, g, v_contact, t_max, max_events, fout, iout,
+              e_n, mu, g, v_contact, t_max, max_events, start, fout, iout,
               rec_n, rec_t, rec_x, rec_z, rec_vx, rec_vz, rec_mode, rec_grain, rec_coll):
     """One ball down its line. rec_n > 0 records up to rec_n events (trace)."""
     st = math.sin(theta)
@@ -709,8 +709,15 @@ def _simulate(seed, offset, fixed_x, fixed_r, r_min, r_max, fraction, length, R,
     n_arc = 0
     nev = 0
     n_zero = 0
+    if start.size == 4:
+        # a given free state (tests): x, z, vx, vz
+        mode = FLIGHT
+        x, z, vx, vz = start[0], start[1], start[2], start[3]
+        m = 0
+        while m + 1 < xa.size and x >= xb[m]:
+            m += 1
     H0 = z * ct - x * st
-    ke0 = 0.5 * V_i * V_i
+    ke0 = 0.5 * (vx * vx + vz * vz)
     status = -1
     err = ERR_NONE
     nrec = 0
@@ -939,10 +946,6 @@ def _simulate(seed, offset, fixed_x, fixed_r, r_min, r_max, fraction, length, R,
             vx = un * nx_ + vt * tx_
             vz = un * nz_ + vt * tz_
             diss += 0.5 * (v2 - (vx * vx + vz * vz))
-            if rec_n > 0 and nrec < rec_n:
-                rec_t[nrec] = t; rec_x[nrec] = x; rec_z[nrec] = z; rec_vx[nrec] = vx; rec_vz[nrec] = vz
-                rec_mode[nrec] = mode; rec_grain[nrec] = grain[q]; rec_coll[nrec] = True
-                nrec += 1
             if un > 0.0:
                 mode = FLIGHT
             elif kind[q] == 1:
@@ -961,6 +964,10 @@ def _simulate(seed, offset, fixed_x, fixed_r, r_min, r_max, fraction, length, R,
                     n_arc += 1
                 else:
                     mode = FLIGHT
+            if rec_n > 0 and nrec < rec_n:
+                rec_t[nrec] = t; rec_x[nrec] = x; rec_z[nrec] = z; rec_vx[nrec] = vx; rec_vz[nrec] = vz
+                rec_mode[nrec] = mode; rec_grain[nrec] = grain[q]; rec_coll[nrec] = True
+                nrec += 1
             # trapped: the ball's energy lies below both rims of its basin (it can never leave,
             # and the only rest point inside is the basin's valley)
             j = basin_of[m]
@@ -1014,7 +1021,8 @@ def _run_many(seeds, offsets, fixed_x, fixed_r, r_min, r_max, fraction, length, 
     d0 = np.empty(1)
     i0 = np.empty(1, dtype=np.int64)
     b0 = np.empty(1, dtype=np.bool_)
+    no_start = np.empty(0)
     for b in prange(n):
         _simulate(seeds[b], offsets[b], fixed_x, fixed_r, r_min, r_max, fraction, length, R, hs, theta, V_i,
-                  e_n, mu, g, v_contact, t_max, max_events, fout[b], iout[b],
+                  e_n, mu, g, v_contact, t_max, max_events, no_start, fout[b], iout[b],
                   0, d0, d0, d0, d0, d0, i0, i0, b0)

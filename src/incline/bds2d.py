@@ -263,10 +263,12 @@ def run_batch(line, D, theta_deg, V_i, n_balls, seed, params=None, progress=None
     return ds
 
 
-def trace(line, D, theta_deg, V_i, params=None, seed=0, ball=0, max_records=200_000):
+def trace(line, D, theta_deg, V_i, params=None, seed=0, ball=0, max_records=200_000, start=None):
     """One disk's trajectory: its state after every event (dim `time`) and its collisions.
 
     With seed and ball as in run_batch, it is that batch's ball `ball` (same line, same result).
+    start: optional free state (x, z, vx, vz) of the centre (m, m/s) replacing the launch from the
+    sheet (V_i is then ignored); it must not overlap the profile.
     Variables over `time`: x, z, vx, vz (centre, SI), mode (0 flight, 1 arc, 2 slide, -1 end).
     Over `collision`: collision_time, collision_x, collision_grain (-1 base, -2 sheet).
     Attrs: status, stop_distance, stop_time, dissipated_energy, gravitational_work, kinetic_energy_0,
@@ -284,7 +286,8 @@ def trace(line, D, theta_deg, V_i, params=None, seed=0, ball=0, max_records=200_
     fout = np.zeros(K.N_F)
     iout = np.zeros(K.N_I, dtype=np.int64)
     args = _args(line, D, theta_deg, V_i, params)
-    K._simulate(seeds[ball], offsets[ball], fx, fr, *args, fout, iout,
+    st = np.empty(0) if start is None else np.asarray(start, dtype=float).reshape(4)
+    K._simulate(seeds[ball], offsets[ball], fx, fr, *args, st, fout, iout,
                 n, rec_t, rec_x, rec_z, rec_vx, rec_vz, rec_mode, rec_grain, rec_coll)
     k = int(iout[K.I_NREC])
     c = rec_coll[:k]
@@ -348,6 +351,6 @@ def profile(line, D, theta_deg, seed=0, ball=0, params=None):
     names = ("kind", "grain", "cx", "cz", "rho", "xa", "xb", "psia", "psib")
     ds = xr.Dataset({n_: ("piece", v) for n_, v in zip(names, p[:9])})
     ds["top_x"] = ("piece", p[13])
-    ds["grain_x"] = ("grain", gx)
-    ds["grain_r"] = ("grain", gr)
+    ds["grain_x"] = ("line_grain", gx, {"units": "m"})
+    ds["grain_r"] = ("line_grain", gr, {"units": "m"})
     return ds
