@@ -353,9 +353,23 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
                 nj -= 1
                 if nj > nmax - step:
                     nj = nmax - step
-                if every > 0 and n_s < ns_cap and nj > next_sample - step:
-                    nj = next_sample - step
                 if nj >= 2:
+                    # samples inside the jump are read off the parabola; the jump itself does not
+                    # depend on them, so a trace follows the same trajectory as a batch
+                    while every > 0 and n_s < ns_cap and next_sample <= step + nj:
+                        tau = (next_sample - step) * dt
+                        samples[n_s, 0] = next_sample * dt
+                        samples[n_s, 1] = px + vx * tau + 0.5 * gxx * tau * tau
+                        samples[n_s, 2] = py + vy * tau + 0.5 * gyy * tau * tau
+                        samples[n_s, 3] = pz + vz * tau + 0.5 * gzz * tau * tau
+                        samples[n_s, 4] = vx + gxx * tau
+                        samples[n_s, 5] = vy + gyy * tau
+                        samples[n_s, 6] = vz + gzz * tau
+                        samples[n_s, 7] = wx
+                        samples[n_s, 8] = wy
+                        samples[n_s, 9] = wz
+                        n_s += 1
+                        next_sample += every
                     tj = nj * dt
                     px += vx * tj + 0.5 * gxx * tj * tj
                     py += vy * tj + 0.5 * gyy * tj * tj
@@ -372,19 +386,6 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
                         status = ST_ERROR
                         err = ERR_NAN
                         break
-                    if every > 0 and step == next_sample and n_s < ns_cap:
-                        samples[n_s, 0] = step * dt
-                        samples[n_s, 1] = px
-                        samples[n_s, 2] = py
-                        samples[n_s, 3] = pz
-                        samples[n_s, 4] = vx
-                        samples[n_s, 5] = vy
-                        samples[n_s, 6] = vz
-                        samples[n_s, 7] = wx
-                        samples[n_s, 8] = wy
-                        samples[n_s, 9] = wz
-                        n_s += 1
-                        next_sample += every
                     if stop_rule and px > lplane:
                         status = ST_ESCAPED
                         break

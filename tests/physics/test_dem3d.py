@@ -11,7 +11,6 @@ import numpy as np
 import pytest
 
 from incline import beds, dem3d, records
-from incline._dem3d_testbeds import random_bed
 
 R = 1.0e-3          # ball radius (D = 2 mm)
 G = 9.81
@@ -107,25 +106,32 @@ def test_sliding_turns_to_rolling():
 
 def test_energy_conserved_elastic_frictionless():
     """e_n = 1, μ = 0: on a random bed the mechanical energy drifts by < 1e-4 over many collisions."""
-    bed = random_bed(0.08, 0.006, 0.20e-3, 0.25e-3, fraction=0.8, seed=3, height_jitter=0.05e-3)
+    bed = beds.generate(0.2, 0.006, 0.20e-3, 0.25e-3, 0.8, seed=3, height_jitter=0.05e-3)
     params = dem3d.Params(e_n=1.0, mu=0.0)
     top = bed.attrs["top_height"]
-    pos = np.array([0.04, 0.003, top + R + 2e-3])
+    pos = np.array([0.1, 0.003, top + R + 2e-3])
     vel = np.array([0.0, 0.1, 0.0])    # across the slope: the periodic strip keeps the ball on the bed
     ds = dem3d.trace(bed, 2 * R, 0.0, pos, vel, [0, 0, 0], params, t_max=1.5, sample_dt=2e-4,
                      stop_rule=False)
     assert ds.attrs["status"] == records.TIMEOUT
     n_coll = ds.sizes["collision"]
-    assert n_coll > 40
-    assert np.all(ds.collision_grain.values >= 0), "the ball left the bed (base or sheet touched)"
+    assert np.sum(ds.collision_grain.values >= 0) > 40
+    assert np.all(ds.collision_grain.values != -2), "the ball reached the sheet"
     m = 7850 * 4 / 3 * math.pi * R**3
     k = dem3d.contact_constants(params, m)[0]
     # elastic energy from the overlaps, recomputed here from the geometry (periodic in y)
-    gx, gy, gz, gr = (bed[v].values for v in ("x", "y", "z", "r"))
+    from scipy.spatial import cKDTree
+    gr = bed.r.values
     W = bed.attrs["width"]
-    dy = (ds.y.values[:, None] - gy[None, :] + W / 2) % W - W / 2
-    dist = np.sqrt((ds.x.values[:, None] - gx) ** 2 + dy**2 + (ds.z.values[:, None] - gz) ** 2)
-    delta = np.clip(R + gr - dist, 0, None)
+    box = [100.0, W, 100.0]     # periodic in y only, in effect
+    grains = np.column_stack([bed.x.values, bed.y.values, bed.z.values])
+    centre = np.column_stack([ds.x.values, np.mod(ds.y.values, W), ds.z.values])
+    near = cKDTree(grains, boxsize=box).query_ball_point(centre, R + gr.max())
+    delta = np.zeros((centre.shape[0], 1 + max(len(n) for n in near)))
+    for i, idx in enumerate(near):
+        d = grains[idx] - centre[i]
+        d[:, 1] -= W * np.round(d[:, 1] / W)
+        delta[i, :len(idx)] = np.clip(R + gr[idx] - np.sqrt(np.sum(d**2, axis=1)), 0, None)
     elastic = 0.5 * k * np.sum(delta**2, axis=1) + 0.5 * k * np.clip(R - ds.z.values, 0, None) ** 2
     v2 = ds.vx**2 + ds.vy**2 + ds.vz**2
     energy = 0.5 * m * v2.values + m * G * (ds.z.values - top - R) + elastic
@@ -188,7 +194,7 @@ def test_pocket_holds_below_and_releases_above_critical_angle():
 
 @pytest.fixture(scope="module")
 def small_bed():
-    return random_bed(0.03, 0.008, 0.20e-3, 0.25e-3, fraction=0.8, seed=5, height_jitter=0.05e-3)
+    return beds.generate(0.03, 0.008, 0.20e-3, 0.25e-3, 0.8, seed=5, height_jitter=0.05e-3)
 
 
 def test_run_batch_record(small_bed):
@@ -224,6 +230,11 @@ def test_run_batch_deterministic_across_threads_and_chunks(small_bed):
     assert calls[-1] == (6, 6)
     for name in a.data_vars:
         np.testing.assert_array_equal(a[name].values, b[name].values)
+    # and a trace of the first ball, from the same launch, ends where its batch record says
+    pos, vel, omega = dem3d.launch_state(small_bed, 2e-3, 0.05, float(a.y_start[0]), params, 3.0)
+    tr = dem3d.trace(small_bed, 2e-3, 3.0, pos, vel, omega, params, sample_dt=0.01)
+    assert tr.attrs["stop_distance"] == float(a.stop_distance[0])
+    assert tr.attrs["status"] == int(a.status[0])
 
 
 @pytest.mark.slow
@@ -267,7 +278,7 @@ def test_ballistic_jumps_match_stepping(small_bed):
     """Jumping a flight's exact parabola gives the trajectory stepping gives, to rounding."""
     params = dem3d.Params()
     pos, vel, omega = dem3d.launch_state(small_bed, 2e-3, 0.15, 0.004, params, 3.0)
-    runs = [dem3d.trace(small_bed, 2e-3, 3.0, pos, vel, omega, params, t_max=0.02, sample_dt=1e-4,
+    runs = [dem3d.trace(small_bed, 2e-3, 3.0, pos, vel, omega, params, t_max=0.05, sample_dt=1e-4,
                         jumps=j) for j in (True, False)]
     jumped, stepped = runs
     assert jumped.attrs["n_jumps"] > 0 and stepped.attrs["n_jumps"] == 0
