@@ -13,6 +13,9 @@ from scipy.spatial import Delaunay, cKDTree
 def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
     """Diagnostics of a bed as an xarray.Dataset (SI units, a `units` attr on every variable).
 
+    The in-plane measures are of the base layer (grains with z <= r); grains of a second layer
+    only enter attrs n_second_layer, second_layer_fraction, max_overlap_3d and the top heights.
+
     - `fraction`: the achieved in-plane area fraction, sum(π r²) / (length width).
     - `g_r` on `r_bin` (bin centres, m): radial distribution of centres up to `r_range` (default five
       mean diameters, at most width/2), counted around grains at least `r_range` from the open x ends
@@ -31,16 +34,19 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
     `contact_gap` mean diameters), max_overlap (m; largest r_i + r_j - d over pairs and periodic
     images, negative when every pair has a gap), min_gap, max_wall_overlap (m), radius mean and
     coefficient of variation, top-height mean and standard deviation (m), and the same summary of the
-    other variables.
+    other variables; max_overlap_3d (m) is the largest overlap of spheres over all grains.
     """
-    x, y, r, z = (np.asarray(bed[name].values, dtype=np.float64) for name in ("x", "y", "z", "r"))
+    every = {name: np.asarray(bed[name].values, dtype=np.float64) for name in ("x", "y", "z", "r")}
     length, width = float(bed.attrs["length"]), float(bed.attrs["width"])
     if n_bins < 1 or int(n_bins) != n_bins:
         raise ValueError(f"diagnose: n_bins = {n_bins!r} must be a positive integer")
     if n_transects < 1 or int(n_transects) != n_transects:
         raise ValueError(f"diagnose: n_transects = {n_transects!r} must be a positive integer")
+    # The base layer rests on (or is sunk into) the base; grains higher up form the second layer.
+    base = every["z"] <= every["r"] * (1 + 1e-12)
+    x, y, z, r = (every[name][base] for name in ("x", "y", "z", "r"))
     if x.size < 3:
-        raise ValueError(f"diagnose: the bed has {x.size} grains; diagnostics need at least 3")
+        raise ValueError(f"diagnose: the bed has {x.size} base grains; diagnostics need at least 3")
     n = x.size
     diameter = 2 * float(np.mean(r))
     if r_range is None:
@@ -54,9 +60,9 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
     fraction = float(np.sum(np.pi * r**2) / (length * width))
     r_edges, g_r = _radial_distribution(tree, points, length, width, r_range, int(n_bins))
     overlap = _pair_overlaps(tree, r)
-    neighbours, gaps_all = _delaunay(points, width)
+    neighbours, triangulation = _delaunay(points, width)
     psi6, orientation, mean_neighbours = _psi6(points, neighbours, width)
-    circles = _empty_circles(points, r, tree, gaps_all, length, width, diameter)
+    circles = _empty_circles(points, r, tree, triangulation, length, width, diameter)
     gaps, coverage = _transects(x, np.mod(y, width), r, length, width, int(n_transects))
 
     c_edges = np.linspace(0.0, max(float(circles.max()) if circles.size else diameter, 1e-12),
@@ -65,14 +71,21 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
     contacts = 2.0 * np.count_nonzero(overlap > -contact_gap * diameter) / n
     wall = float(np.max(np.maximum(r - x, x + r - length)))
     psi6_global = float(np.abs(np.mean(psi6 * np.exp(6j * np.deg2rad(orientation)))))
-    top = z + r
+    top = every["z"] + every["r"]
+    psi6_all = np.full(base.size, np.nan)
+    psi6_all[base] = psi6
+    orientation_all = np.full(base.size, np.nan)
+    orientation_all[base] = orientation
+    upper = ~base
+    overlap_3d = _overlaps_3d(every, width)
 
     ds = xr.Dataset(
         {
             "fraction": ((), fraction, {"units": "1", "long_name": "in-plane area fraction"}),
             "g_r": ("r_bin", g_r, {"units": "1", "long_name": "radial distribution of grain centres"}),
-            "psi6_local": ("grain", psi6, {"units": "1", "long_name": "local hexatic order |psi6|"}),
-            "psi6_orientation": ("grain", orientation,
+            "psi6_local": ("grain", psi6_all,
+                           {"units": "1", "long_name": "local hexatic order |psi6| (NaN off the base layer)"}),
+            "psi6_orientation": ("grain", orientation_all,
                                  {"units": "degree", "long_name": "local hexatic orientation, arg(psi6)/6"}),
             "psi6_global": ((), psi6_global, {"units": "1", "long_name": "global hexatic order |<psi6>|"}),
             "empty_circle_radius": ("circle", circles,
@@ -89,7 +102,9 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
                            {"units": "m", "long_name": "empty circle radius (bin centre)"}),
         },
         attrs=dict(
-            n_grains=int(n),
+            n_grains=int(base.size),
+            n_second_layer=int(np.count_nonzero(upper)),
+            second_layer_fraction=float(np.sum(np.pi * every["r"][upper]**2) / (length * width)),
             fraction=fraction,
             psi6_global=psi6_global,
             psi6_local_mean=float(np.mean(psi6)),
@@ -100,6 +115,7 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
             max_overlap=float(overlap.max()) if overlap.size else -np.inf,
             min_gap=float(-overlap.max()) if overlap.size else np.inf,
             max_wall_overlap=wall,
+            max_overlap_3d=overlap_3d,
             radius_mean=float(np.mean(r)),
             radius_cv=float(np.std(r) / np.mean(r)),
             top_height_mean=float(np.mean(top)),
@@ -128,6 +144,18 @@ def _radial_distribution(tree, points, length, width, r_range, n_bins):
     shells = np.diff(cumulative)            # the zero-distance self pairs cancel here
     density = points.shape[0] / (length * width)
     return edges, shells / (n_ref * density * np.pi * np.diff(edges**2))
+
+
+def _overlaps_3d(every, width):
+    """Largest r_i + r_j - |c_i - c_j| over all grain pairs in 3D, periodic in y."""
+    c = np.column_stack([every["x"], np.mod(every["y"], width), every["z"]])
+    tree = cKDTree(c, boxsize=[0.0, width, 0.0])
+    pairs = tree.query_pairs(2 * float(every["r"].max()), output_type="ndarray")
+    if pairs.size == 0:
+        return -np.inf
+    d = c[pairs[:, 1]] - c[pairs[:, 0]]
+    d[:, 1] -= width * np.round(d[:, 1] / width)
+    return float(np.max(every["r"][pairs[:, 0]] + every["r"][pairs[:, 1]] - np.linalg.norm(d, axis=1)))
 
 
 def _pair_overlaps(tree, r):

@@ -53,6 +53,7 @@ _MAX_FRACTION = 0.84
 # (no inflated overlap left) keeps real gaps of at least half of it: no overlap even after rounding.
 _MARGIN = 1.0e-3
 _MAX_STEPS = 100_000
+_MAX_SECOND_LAYER = 0.3
 
 
 def _check_positive(name, value):
@@ -62,7 +63,7 @@ def _check_positive(name, value):
     return value
 
 
-def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0):
+def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, second_layer_fraction=0.0):
     """A random, non-overlapping, non-crystalline monolayer of grains at the target area fraction.
 
     The strip is x in [0, length] (open: every grain lies inside it) by y in [0, width) (periodic).
@@ -72,6 +73,11 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0):
     relaxed as soft disks at fixed fraction (FIRE with a cell list) until no two grains overlap,
     periodic images included. Grains rest on the base (z = r), each lowered by a uniform draw from
     [0, height_jitter]. Grains are ordered by x. Same arguments, same bed, bit for bit.
+
+    second_layer_fraction > 0 adds sparse grains on top (see _second_layer): their projected area
+    is that share of the strip, each resting on three base grains. The base layer is the one drawn
+    without them, and attrs `fraction` stays the base layer's; attrs `second_layer_fraction` holds
+    the achieved share. At 0 (the default) the bed is exactly the monolayer.
     """
     length = _check_positive("length", length)
     width = _check_positive("width", width)
@@ -95,6 +101,10 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0):
     if not (0 <= height_jitter <= r_min):
         raise ValueError(f"generate: height_jitter = {height_jitter!r} m is outside [0, r_min = {r_min!r}]"
                          " (a grain's centre stays at or above the base)")
+    second_layer_fraction = float(second_layer_fraction)
+    if not (0 <= second_layer_fraction <= _MAX_SECOND_LAYER):
+        raise ValueError(f"generate: second_layer_fraction = {second_layer_fraction!r} is outside"
+                         f" [0, {_MAX_SECOND_LAYER}] (a sparse second layer)")
 
     rng = np.random.default_rng(int(seed))
     r = _radii(rng, length * width * fraction, r_min, r_max)
@@ -118,7 +128,112 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0):
                            " (random disk packings jam near 0.84; fractions above ~0.83 are slow)")
     x, y = xs * scale, np.mod(ys * scale, width)
     order = np.argsort(x, kind="stable")
-    return make_bed(x[order], y[order], r[order], z=z[order], length=length, width=width, seed=int(seed))
+    mono = make_bed(x[order], y[order], r[order], z=z[order], length=length, width=width, seed=int(seed))
+    if second_layer_fraction == 0:
+        return mono
+
+    # Its own stream, so that the base layer is the same with or without a second layer.
+    rng2 = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(2,)))
+    top = _second_layer(rng2, x, y, z, r, length, width, r_min, r_max, second_layer_fraction)
+    x, y, z, r = (np.concatenate([a, b]) for a, b in zip((x, y, z, r), top))
+    order = np.argsort(x, kind="stable")
+    bed = make_bed(x[order], y[order], r[order], z=z[order], length=length, width=width, seed=int(seed))
+    return bed.assign_attrs(fraction=mono.attrs["fraction"],
+                            second_layer_fraction=float(np.sum(np.pi * top[3]**2) / (length * width)))
+
+
+def _second_layer(rng, x, y, z, r, length, width, r_min, r_max, share):
+    """Grains of radius uniform in [r_min, r_max], each resting on three base grains of one Delaunay
+    triangle of the base centres: the upper point at distance r_i + r from the three centres, with its
+    projection inside the triangle (it stays under gravity normal to the base), clear of the base
+    plane and of every other grain. Pockets are visited in random order and filled greedily until the
+    grains' projected area reaches `share` of the strip; returns (x, y, z, r) of the new grains.
+    """
+    from scipy.spatial import Delaunay, cKDTree
+
+    n = x.size
+    band = min(width / 2, 10 * r_max)
+    low, high = y < band, y >= width - band
+    index = np.concatenate([np.arange(n), np.flatnonzero(low), np.flatnonzero(high)])
+    px = x[index]
+    py = np.concatenate([y, y[low] + width, y[high] - width])
+    tri = Delaunay(np.column_stack([px, py])).simplices
+    keep = (np.mean(py[tri], axis=1) >= 0) & (np.mean(py[tri], axis=1) < width)   # each pocket once
+    tri = tri[keep]
+    tri = tri[rng.permutation(tri.shape[0])]
+    radius = rng.uniform(r_min, r_max, tri.shape[0])
+
+    p = [np.column_stack([px[tri[:, k]], py[tri[:, k]], z[index[tri[:, k]]]]) for k in range(3)]
+    reach = [r[index[tri[:, k]]] + radius for k in range(3)]
+    centre = _rest_on_three(p, reach)
+    ok = np.all(np.isfinite(centre), axis=1)
+    centre[~ok] = 0.0
+    # Barycentric coordinates of the projection: all non-negative when it lies inside the triangle.
+    a, b, c = (q[:, :2] for q in p)
+    det = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
+    u = ((centre[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (centre[:, 1] - a[:, 1])) / det
+    v = ((b[:, 0] - a[:, 0]) * (centre[:, 1] - a[:, 1]) - (centre[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])) / det
+    ok &= (u >= 0) & (v >= 0) & (u + v <= 1)
+    ok &= centre[:, 2] >= radius                                   # clear of the base plane
+    ok &= (centre[:, 0] >= radius) & (centre[:, 0] <= length - radius)
+    centre, radius = centre[ok], radius[ok]
+    centre[:, 1] = np.mod(centre[:, 1], width)
+
+    base = cKDTree(np.column_stack([x, y]), boxsize=[0.0, width])
+    clear = np.ones(radius.size, bool)
+    near = base.query_ball_point(centre[:, :2], r=2 * r_max)
+    slack = 1e-12                                                  # the three supports touch exactly
+    for k, grains in enumerate(near):
+        grains = np.asarray(grains, dtype=np.int64)
+        d = np.column_stack([x[grains], y[grains], z[grains]]) - centre[k]
+        d[:, 1] -= width * np.round(d[:, 1] / width)
+        clear[k] = np.all(np.linalg.norm(d, axis=1) >= r[grains] + radius[k] - slack)
+    centre, radius = centre[clear], radius[clear]
+
+    # Greedy in the random order: a pocket is taken unless it overlaps one already taken.
+    tree = cKDTree(centre[:, :2], boxsize=[0.0, width])
+    target = share * length * width
+    taken, area = [], 0.0
+    blocked = np.zeros(radius.size, bool)
+    for k in range(radius.size):
+        if area >= target:
+            break
+        if blocked[k]:
+            continue
+        taken.append(k)
+        area += np.pi * radius[k]**2
+        others = np.asarray(tree.query_ball_point(centre[k, :2], r=2 * r_max), dtype=np.int64)
+        d = centre[others] - centre[k]
+        d[:, 1] -= width * np.round(d[:, 1] / width)
+        blocked[others[np.linalg.norm(d, axis=1) < radius[others] + radius[k]]] = True
+    if area < target:
+        raise ValueError(f"generate: second_layer_fraction = {share!r} is more than this bed's pockets hold"
+                         f" (reached {area / (length * width):.3g})")
+    taken = np.asarray(taken, dtype=np.int64)
+    return centre[taken, 0], centre[taken, 1], centre[taken, 2], radius[taken]
+
+
+def _rest_on_three(p, reach):
+    """The upper point at distances reach[k] from the points p[k] (rows: one triple each); NaN where
+    none exists (the pocket is too wide or too narrow for the grain to touch all three)."""
+    p1, p2, p3 = p
+    s1, s2, s3 = reach
+    e21 = p2 - p1
+    d = np.linalg.norm(e21, axis=1)
+    ex = e21 / d[:, None]
+    e31 = p3 - p1
+    i = np.sum(ex * e31, axis=1)
+    ey = e31 - i[:, None] * ex
+    j = np.linalg.norm(ey, axis=1)
+    ey /= j[:, None]
+    ez = np.cross(ex, ey)
+    ez *= np.sign(ez[:, 2])[:, None]                           # the solution above the supports
+    a = (s1**2 - s2**2 + d**2) / (2 * d)
+    b = (s1**2 - s3**2 + i**2 + j**2 - 2 * i * a) / (2 * j)
+    h2 = s1**2 - a**2 - b**2
+    with np.errstate(invalid="ignore"):
+        h = np.where(h2 >= 0, np.sqrt(h2), np.nan)
+    return p1 + a[:, None] * ex + b[:, None] * ey + h[:, None] * ez
 
 
 def _radii(rng, area, r_min, r_max):

@@ -112,3 +112,12 @@ def test_bad_arguments_are_named(lattice):
         bed_diagnostics.diagnose(lattice, n_bins=0)
     with pytest.raises(ValueError, match="n_transects"):
         bed_diagnostics.diagnose(lattice, n_transects=0)
+
+
+def test_diagnostics_read_z_and_r_apart():
+    """With a height jitter the top heights are z + r of each grain (z and r not swapped)."""
+    bed = beds.make_bed([1e-3, 3e-3, 5e-3], [1e-3, 1e-3, 1e-3], [0.4e-3, 0.4e-3, 0.4e-3],
+                        z=[0.4e-3, 0.3e-3, 0.2e-3], length=6e-3, width=2e-3)
+    d = bed_diagnostics.diagnose(bed)
+    assert d.attrs["top_height_mean"] == pytest.approx(0.7e-3, rel=1e-12)
+    assert d.attrs["top_height_std"] == pytest.approx(np.std([0.8e-3, 0.7e-3, 0.6e-3]), rel=1e-9)

@@ -227,3 +227,58 @@ def test_default_sand_bed_acceptance():
     assert bed.fraction == pytest.approx(0.80, abs=0.005)
     assert worst_overlap(bed) <= 1e-9
     assert psi6_six_nearest(bed)[0] < 0.2
+
+
+@pytest.fixture(scope="module")
+def layered():
+    """The sand patch with a sparse second layer covering 5 % of the strip, and its monolayer."""
+    return (beds.generate(0.05, 0.01, seed=7, second_layer_fraction=0.05, **SAND),
+            beds.generate(0.05, 0.01, seed=7, **SAND))
+
+
+def test_second_layer_keeps_the_base_layer(layered):
+    """Adding a second layer leaves the base layer as drawn (same grains, same fraction attr)."""
+    bed, mono = layered
+    base = bed.z.values <= bed.r.values
+    for name in ("x", "y", "z", "r"):
+        np.testing.assert_array_equal(bed[name].values[base], mono[name].values)
+    assert bed.fraction == mono.fraction
+    assert "second_layer_fraction" not in mono.attrs
+
+
+def test_second_layer_grains_rest_on_three_grains(layered):
+    """Each upper grain touches exactly three base grains (distance r_i + r within 1e-12 m), lies above
+    the base-layer contact, inside [0, L], and its projected area adds up to the requested share within
+    one grain."""
+    bed, _ = layered
+    x, y, z, r = (bed[name].values for name in ("x", "y", "z", "r"))
+    w = bed.width
+    upper = z > r
+    assert np.count_nonzero(upper) > 20
+    base = ~upper
+    for k in np.flatnonzero(upper):
+        dy = y[base] - y[k]
+        dy -= w * np.round(dy / w)
+        gap = np.sqrt((x[base] - x[k])**2 + dy**2 + (z[base] - z[k])**2) - r[base] - r[k]
+        assert np.count_nonzero(np.abs(gap) < 1e-12) == 3
+        assert gap.min() > -1e-12
+    assert np.all(x[upper] - r[upper] >= 0) and np.all(x[upper] + r[upper] <= bed.length)
+    share = np.sum(np.pi * r[upper]**2) / (bed.length * w)
+    assert bed.second_layer_fraction == pytest.approx(share, rel=1e-12)
+    assert 0.05 <= share <= 0.05 + np.pi * SAND["r_max"]**2 / (bed.length * w)
+
+
+def test_no_sphere_overlap_with_second_layer(layered):
+    """No two spheres of the layered bed overlap by more than 1e-9 m in 3D, periodic images included."""
+    from incline import bed_diagnostics
+    bed, _ = layered
+    d = bed_diagnostics.diagnose(bed)
+    assert d.attrs["max_overlap_3d"] <= 1e-9
+    assert d.attrs["n_second_layer"] == np.count_nonzero(bed.z.values > bed.r.values)
+    assert bed.top_height > 2 * SAND["r_max"]
+
+
+@pytest.mark.parametrize("value", [-0.01, 0.5])
+def test_bad_second_layer_fraction_is_named(value):
+    with pytest.raises(ValueError, match="second_layer_fraction"):
+        beds.generate(0.01, 0.004, 0.2e-3, 0.25e-3, 0.8, 1, second_layer_fraction=value)
