@@ -123,9 +123,10 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, sec
     status, steps, worst = _relax(xs, ys, r / scale + _MARGIN / 2, length / scale, width / scale,
                                   _MARGIN / 2, _MAX_STEPS)
     if status != 0:
-        raise RuntimeError(f"generate: relaxation left an overlap of {worst * scale:.3g} m after {steps}"
-                           f" steps at fraction = {fraction}: the packing is too close to jamming"
-                           " (random disk packings jam near 0.84; fractions above ~0.83 are slow)")
+        why = "stalled (jammed)" if status == 2 else "ran out of steps"
+        raise RuntimeError(f"generate: relaxation {why} after {steps} steps with an overlap of"
+                           f" {worst * scale:.3g} m left, at fraction = {fraction}: random disk packings"
+                           " jam near 0.84 (0.83 relaxes; 0.84 often does not): lower the fraction")
     x, y = xs * scale, np.mod(ys * scale, width)
     order = np.argsort(x, kind="stable")
     mono = make_bed(x[order], y[order], r[order], z=z[order], length=length, width=width, seed=int(seed))
@@ -377,7 +378,8 @@ def _forces(x, y, r, length, width, cell, fx, fy):
 def _relax(x, y, r, length, width, tolerance, max_steps):
     """FIRE (Bitzek et al., PRL 97, 170201) on unit-mass, unit-stiffness disks, in place.
 
-    Stops when no overlap exceeds `tolerance`; returns (status 0 done / 1 not converged, steps, overlap).
+    Stops when no overlap exceeds `tolerance`; returns (status, steps, largest overlap) with status 0
+    done, 1 out of steps, 2 stalled (the energy fell less than half over 10 000 steps: jammed).
     """
     n = x.size
     cell = 2.0 * r.max()
@@ -389,9 +391,15 @@ def _relax(x, y, r, length, width, tolerance, max_steps):
     since_negative = 0
     max_step = 0.1
     energy, worst = _forces(x, y, r, length, width, cell, fx, fy)
+    checkpoint = energy
     for step in range(max_steps):
         if worst <= tolerance:
             return 0, step, worst
+        # A jammed packing keeps a residual energy: give up once it stops falling.
+        if step > 0 and step % 10000 == 0:
+            if energy > 0.5 * checkpoint:
+                return 2, step, worst
+            checkpoint = energy
         power = 0.0
         vnorm = 0.0
         fnorm = 0.0

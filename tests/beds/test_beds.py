@@ -282,3 +282,19 @@ def test_no_sphere_overlap_with_second_layer(layered):
 def test_bad_second_layer_fraction_is_named(value):
     with pytest.raises(ValueError, match="second_layer_fraction"):
         beds.generate(0.01, 0.004, 0.2e-3, 0.25e-3, 0.8, 1, second_layer_fraction=value)
+
+
+def test_jammed_target_fails_loudly():
+    """At 0.84, the random-packing jamming point, a relaxation that stalls raises RuntimeError naming the
+    fraction instead of returning overlapping grains; one that succeeds has no overlap."""
+    outcomes = []
+    for seed in range(4):
+        try:
+            bed = beds.generate(0.01, 0.005, seed=seed, r_min=0.20e-3, r_max=0.25e-3, fraction=0.84)
+        except RuntimeError as error:
+            assert "fraction = 0.84" in str(error)
+            outcomes.append("jammed")
+        else:
+            assert worst_overlap(bed) <= 1e-9
+            outcomes.append("relaxed")
+    assert "jammed" in outcomes
