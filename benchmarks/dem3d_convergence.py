@@ -10,6 +10,7 @@ A p-value above 0.05 says the change is invisible at this sample size.
 """
 import argparse
 import time
+import warnings
 
 import numpy as np
 from scipy import stats
@@ -46,7 +47,9 @@ def main():
     ref = samples[next(iter(variants))]
     for name in list(variants)[1:]:
         ks = stats.ks_2samp(ref, samples[name])
-        ad = stats.anderson_ksamp([ref, samples[name]])
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")     # the capped p-value is reported as capped below
+            ad = stats.anderson_ksamp([ref, samples[name]], variant="midrank")
         print(f"default vs {name:34s} KS D={ks.statistic:.3f} p={ks.pvalue:.3f};  "
               f"AD stat={ad.statistic:.3f} p~{ad.pvalue:.3f} (capped to [0.001, 0.25])")
 
