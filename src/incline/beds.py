@@ -4,7 +4,9 @@ Public: make_bed, generate, load, save.
 A bed is an xarray.Dataset over `grain` with x, y, z, r in metres (z is the grain centre's height
 above the base) and attrs length, width (the strip: x in [0, length), periodic in y with period
 width), fraction (the achieved in-plane area fraction), seed and top_height (the height of the
-grain tops, where the smooth launch sheet lies; 0 for an empty bed).
+grain tops, where the smooth launch sheet lies; 0 for an empty bed). generate may add a sparse
+second layer (grains with z > r resting on three base grains); then attrs second_layer_fraction
+holds its projected area share and fraction stays the base layer's.
 """
 import os
 import tempfile
@@ -12,6 +14,7 @@ import tempfile
 import numpy as np
 import xarray as xr
 from numba import njit
+from scipy.spatial import Delaunay, cKDTree
 
 
 def make_bed(x, y, r, z=None, length=None, width=None, seed=-1):
@@ -150,8 +153,6 @@ def _second_layer(rng, x, y, z, r, length, width, r_min, r_max, share):
     plane and of every other grain. Pockets are visited in random order and filled greedily until the
     grains' projected area reaches `share` of the strip; returns (x, y, z, r) of the new grains.
     """
-    from scipy.spatial import Delaunay, cKDTree
-
     n = x.size
     band = min(width / 2, 10 * r_max)
     low, high = y < band, y >= width - band
