@@ -90,6 +90,23 @@ def _grow_line(gx, gr, n, state, x_end, r_min, r_max, fraction, x_until):
 
 
 @njit(cache=True)
+def _ball_seeds(base, line_word, n, shared, length):
+    """Per-ball line seeds and start offsets from the batch's two state words (a hash of the index)."""
+    seeds = np.empty(n, dtype=np.uint64)
+    offsets = np.zeros(n)
+    for i in range(n):
+        _, h = _splitmix(base ^ (np.uint64(i) * np.uint64(0xD1B54A32D192ED03)))
+        st, w = _splitmix(h)
+        if shared:
+            seeds[i] = line_word
+            _, u = _uniform(w)
+            offsets[i] = u * length
+        else:
+            seeds[i] = w
+    return seeds, offsets
+
+
+@njit(cache=True)
 def _realise(seed, r_min, r_max, fraction, length):
     gx = np.empty(256)
     gr = np.empty(256)
@@ -671,7 +688,7 @@ def _simulate(seed, offset, fixed_x, fixed_r, r_min, r_max, fraction, length, R,
     ax = g * st
     az = -g * ct
     gc = g * ct
-    margin = 4.0 * (R + r_max) + 2.0e-3
+    margin = 2.0 * (R + r_max) + 1.0e-3
     x_total = offset + length + margin + 2.0 * (R + r_max)
     # the line grows lazily (doubling) ahead of the ball; grains left of the offset lie under the
     # sheet and are dropped
@@ -688,7 +705,7 @@ def _simulate(seed, offset, fixed_x, fixed_r, r_min, r_max, fraction, length, R,
         gx = np.empty(256)
         gr = np.empty(256)
         gx, gr, n_all, state, x_end, complete, prof = _extend(
-            gx, gr, 0, np.uint64(seed), 0.0, offset + 0.02 + margin, x_total, offset, r_min, r_max,
+            gx, gr, 0, np.uint64(seed), 0.0, offset + 0.005 + margin, x_total, offset, r_min, r_max,
             fraction, R, hs, length, theta)
     (kind, grain, cx, cz, rho, xa, xb, psia, psib, zmax, beyond, smooth, basin_of, top_x,
      b_rimL, b_rimR, b_vx, b_vz, b_topR, valid_x) = prof

@@ -54,7 +54,6 @@ _ERRORS = {
     K.ERR_NAN: "non-finite state",
     K.ERR_STUCK: "at rest on an unstable top",
 }
-_LINE_KEY = 0xFFFFFFFF   # spawn-key word of a batch's shared line (ball keys are 0, 1, 2, ...)
 
 
 def _need(ok, owner, field, value, what):
@@ -84,11 +83,16 @@ class Line:
         _need(0.0 < self.fraction < 1.0, "Line", "fraction", self.fraction, "must lie in (0, 1)")
         _need(self.length > 0.0, "Line", "length", self.length, "must be > 0")
 
-    def realise(self, seed, length=None):
-        """Grain centres x and radii r (m) of the line drawn from `seed` (int, SeedSequence or
-        Generator), up to `length` (default: the line's). The same seed gives the line run_batch
-        and trace use."""
-        x, r, _ = K._realise(np.uint64(_line_seed(seed)), float(self.r_min), float(self.r_max),
+    def realise(self, seed, length=None, ball=0):
+        """Grain centres x and radii r (m) of a line, up to `length` (default: the line's).
+
+        seed: int, SeedSequence or Generator; with ball=i it is the line of run_batch's ball i
+        (line_per_ball mode) for that seed."""
+        if isinstance(seed, np.random.Generator):
+            s = np.uint64(seed.integers(0, 2**63))
+        else:
+            s = _ball_seeds(seed, int(ball) + 1, self, Params())[0][int(ball)]
+        x, r, _ = K._realise(s, float(self.r_min), float(self.r_max),
                              float(self.fraction), float(self.length if length is None else length))
         return x, r
 
@@ -158,31 +162,15 @@ def _seed_sequence(seed):
     raise ValueError(f"bds2d: seed={seed!r} must be an int >= 0 or a numpy.random.SeedSequence")
 
 
-def _child(ss, word):
-    return np.random.SeedSequence(ss.entropy, spawn_key=tuple(ss.spawn_key) + (int(word),),
-                                  pool_size=ss.pool_size)
-
-
-def _line_seed(seed):
-    if isinstance(seed, np.random.Generator):
-        return int(seed.integers(0, 2**63))
-    return int(_seed_sequence(seed).generate_state(1, np.uint64)[0])
-
-
 def _ball_seeds(seed, n_balls, line, params):
-    """Per ball: the line generator's seed and the start offset along it (m)."""
-    ss = _seed_sequence(seed)
-    seeds = np.empty(n_balls, dtype=np.uint64)
-    offsets = np.zeros(n_balls)
-    shared = None if params.line_per_ball else _child(ss, _LINE_KEY).generate_state(1, np.uint64)[0]
-    for i in range(n_balls):
-        words = _child(ss, i).generate_state(2, np.uint64)
-        if shared is None:
-            seeds[i] = words[0]
-        else:
-            seeds[i] = shared
-            offsets[i] = (int(words[1]) >> 11) * 2.0**-53 * line.length
-    return seeds, offsets
+    """Per ball: the line generator's seed and the start offset along it (m).
+
+    Ball i's words are a splitmix64 hash of (the batch's SeedSequence state, i): they depend on the
+    ball's index only, never on chunking or threads.
+    """
+    words = _seed_sequence(seed).generate_state(2, np.uint64)
+    return K._ball_seeds(np.uint64(words[0]), np.uint64(words[1]), int(n_balls),
+                         not params.line_per_ball, float(line.length))
 
 
 def _check(line, D, theta_deg, V_i, where):
@@ -213,7 +201,7 @@ def _args(line, D, theta_deg, V_i, params):
 def run_batch(line, D, theta_deg, V_i, n_balls, seed, params=None, progress=None, chunk=None):
     """Per-ball records (incline.records.ball_dataset) of n_balls disks launched at V_i from the sheet.
 
-    seed: int or numpy.random.SeedSequence; ball i draws from SeedSequence(entropy, spawn_key + (i,)),
+    seed: int or numpy.random.SeedSequence; ball i's line comes from a hash of the seed's state and i,
     so the result is bit-identical whatever the chunk size or numba thread count. progress(n_done,
     n_total) is called after each chunk. Extra variables: n_events, dissipated_energy,
     gravitational_work (J/kg), line_offset (m).
