@@ -173,8 +173,12 @@ def _separation(a, b, width):
 
 
 def _delaunay(points, width):
-    """Triangulation of the centres plus copies of a band across each y edge; returns
-    (directed neighbour pairs (i, j-image) with images, the Delaunay object and image origins)."""
+    """Delaunay triangulation of the centres plus copies of a band across each y edge.
+
+    Returns ((edges, extended, origin), (triangulation, extended)): edges are directed pairs from a
+    grain i < n to a point of `extended` (the centres, then the copies), and origin[k] is the grain
+    that extended point k copies.
+    """
     n = points.shape[0]
     band = min(width / 2, 8 * np.sqrt(width * np.ptp(points[:, 0]) / n))   # eight mean spacings
     low = points[:, 1] < band
