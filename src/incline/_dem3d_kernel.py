@@ -144,6 +144,10 @@ def _contact_force(nx_, ny_, nz_, delta, is_new, vx, vy, vz, wx, wy, wz, hx, hy,
             if delta < sv and (is_new or vn > 0.0):
                 wd = 0.5 + delta / sv
                 spring = (delta + 0.5 * sv) ** 2 / (2.0 * sv)
+            elif is_new and sv > 0.0:
+                # a first sample a hair deeper than one step (rounding): the same weights, continuous
+                wd = 1.5
+                spring = delta + 0.125 * sv
         fn = k * spring - wd * eta * vn
         kt = kt0
         etat = wd * etat0
