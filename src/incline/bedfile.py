@@ -13,7 +13,8 @@ def arguments(settings):
     return dict(length=settings["length_cm"] / 100, width=settings["width_cm"] / 100,
                 r_min=settings["r_min_mm"] / 1000, r_max=settings["r_max_mm"] / 1000,
                 fraction=settings["fraction"], seed=settings["seed"],
-                height_jitter=settings.get("height_jitter_mm", 0.0) / 1000)
+                height_jitter=settings.get("height_jitter_mm", 0.0) / 1000,
+                second_layer_fraction=settings.get("second_layer_fraction", 0.0))
 
 
 def build_to_file(settings, name, out_path, log_path):

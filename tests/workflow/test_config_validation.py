@@ -3,7 +3,7 @@ import copy
 
 import pytest
 
-from conftest import read_config, snakemake, write_config
+from conftest import planned, read_config, snakemake, write_config
 
 CASES = {
     "unknown top-level key": (lambda c: c.update(colour="blue"), "colour"),
@@ -40,6 +40,13 @@ def test_bad_config_fails_before_any_job(workflow_copy, case):
     assert not (workflow_copy / "results").exists()
 
 
-def test_default_config_is_valid(workflow_copy):
-    result = snakemake(workflow_copy, "-n", "--cores", "1", check=False)
-    assert "config error" not in result.output
+def test_default_config_plans_every_stage(workflow_copy):
+    """`snakemake -n` on the default config plans beds, batches, traces, cubes, fits, figures and reports."""
+    config = read_config(workflow_copy)
+    jobs = planned(workflow_copy)
+    rules = {rule for rule, _ in jobs}
+    assert rules == {"bed", "bed_figure", "simulate", "trace", "cube", "fit", "figure", "regime_map",
+                     "table1", "scorecard"}
+    assert {out for rule, out in jobs if rule == "cube"} == {f"results/cubes/{c}.nc" for c in config["campaigns"]}
+    figures = {out for rule, out in jobs if rule == "figure"}
+    assert len(figures) == len([f for f in config["figures"] if f != "table1"])

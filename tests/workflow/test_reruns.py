@@ -73,9 +73,9 @@ def test_adding_one_theta_runs_only_its_batches_and_that_campaign(tree):
 
 def test_raising_n_balls_runs_only_the_new_batches(tree):
     config = read_config(tree)
-    config["campaigns"]["hist"]["n_balls"] += config["batch_size"]
+    config["campaigns"]["sweep"]["n_balls"] += config["batch_size"]
     write_config(tree, config)
-    assert planned(tree) == batch_outputs(config, "hist", batches=[1]) | downstream(config, {"hist"})
+    assert planned(tree) == batch_outputs(config, "sweep", batches=[1]) | downstream(config, {"sweep"})
 
 
 def test_a_figure_option_reruns_that_figure_only(tree):
@@ -127,3 +127,26 @@ def test_editing_a_figure_module_reruns_that_figure_only(tree):
     with open(tree / "src" / "incline" / "figures" / "stopping_histograms.py", "a") as handle:
         handle.write("\n# an edit\n")
     assert planned(tree) == {("figure", "results/figures/fig01_stopping_histograms.png")}
+
+
+def cube_targets(config):
+    return [f"results/cubes/{name}.nc" for name in config["campaigns"]]
+
+
+def test_fresh_run_on_one_core_and_one_thread_gives_identical_cubes(finished, tmp_path):
+    """Same config and seed: identical cubes, whatever the job order, core count or numba threads."""
+    import os
+    import subprocess
+    import sys
+    import xarray as xr
+    workdir = copy_workflow(tmp_path / "wf")
+    shutil.copy(TINY, workdir / "config" / "config.yaml")
+    config = read_config(workdir)
+    env = dict(os.environ, NUMBA_NUM_THREADS="1")
+    subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", *cube_targets(config)],
+                   cwd=workdir, env=env, check=True, capture_output=True)
+    for target in cube_targets(config):
+        ours, theirs = (xr.load_dataset(root / target) for root in (workdir, finished))
+        for cube in (ours, theirs):
+            cube.attrs.pop("git_commit")  # provenance: other commits may land between the two runs
+        xr.testing.assert_identical(ours, theirs)

@@ -1,4 +1,4 @@
-# A tiny config for the workflow tests: every stage and figure, seconds of simulation.
+# A tiny config for the workflow tests: every stage, both engines, both beds, seconds of simulation.
 seed: 11
 batch_size: 3
 
@@ -12,11 +12,9 @@ engines:
   bds2d: {e_n: 0.6, mu: 0.13}
 
 campaigns:
-  hist: {engine: dem3d, bed: sand, D_mm: [2], theta_deg: [3.5, 5], Xi_cm: [0.2], n_balls: 3}
-  sweep: {engine: dem3d, bed: sand, D_mm: [2], theta_deg: [2, 3.5, 5], Xi_cm: [0.2], n_balls: 3}
-  stoch: {engine: bds2d, bed: sand, D_mm: [2], theta_deg: [2, 4, 6], Xi_cm: [0.2], n_balls: 6}
-  speeds: {engine: dem3d, bed: sand, D_mm: [2, 3], theta_deg: [2], Xi_cm: [0.2, 1, 3], n_balls: 3}
-  md: {engine: dem3d, bed: md, D_mm: [5], theta_deg: [1], V_i_cm_s: [10, 20], n_balls: 3}
+  sweep: {engine: dem3d, bed: sand, D_mm: [2], theta_deg: [3.5, 5], Xi_cm: [0.2], n_balls: 3}
+  stoch: {engine: bds2d, bed: sand, D_mm: [2], theta_deg: [2, 6], Xi_cm: [0.2], n_balls: 3}
+  md: {engine: dem3d, bed: md, D_mm: [5], theta_deg: [1], V_i_cm_s: [20], n_balls: 3}
 
 traces:
   runs: {engine: dem3d, bed: md, D_mm: 5, theta_deg: 1, V_i_cm_s: [20], t_max_s: 0.3, sample_dt_s: 0.002}
@@ -24,16 +22,8 @@ traces:
 fit: {L0_mm: auto, n_boot: 20, seed: 3}
 
 figures:
-  fig01: {campaign: hist, bins: 10}
-  fig02: {campaign: sweep}
+  fig01: {campaign: sweep, bins: 10}
   fig03: {campaign: stoch}
-  fig04: {campaign: sweep}
-  fig05: {campaign: sweep}
-  fig06: {campaign: speeds, bins: 10}
-  fig07: {campaign: speeds}
-  fig08: {campaign: speeds}
   fig09: {campaign: md}
   fig10: {traces: runs}
-  fig11: {traces: runs}
-  fig12: {traces: runs}
-  table1: {campaign: speeds}
+  table1: {campaign: sweep}

@@ -38,7 +38,9 @@ properties:
         r_min_mm: {$ref: "#/$defs/positive"}
         r_max_mm: {$ref: "#/$defs/positive"}
         fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.84}
-        height_jitter_mm: {type: number, minimum: 0, default: 0.0}
+        height_jitter_mm: {type: number, minimum: 0, default: 0.0, description: "grains sink by U(0, this)"}
+        second_layer_fraction: {type: number, minimum: 0, maximum: 0.3, default: 0.0,
+                                description: "projected area share of grains resting in pockets of the base layer"}
         seed: {type: integer, minimum: 0}
 
   engines:
