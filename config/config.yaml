@@ -28,9 +28,9 @@ engines:
     t_c_s: 5.0e-5
     dt_per_t_c: 0.02
     contact_law: linear
-    clip_normal_force: true
-    v_stop_cm_s: 0.5
-    t_rest_s: 0.05
+    clip_normal_force: false   # F_n may pull at the end of a contact, so the restitution is exactly e_n
+    v_stop_cm_s: 0.1
+    t_rest_s: 0.1
     t_max_s: 20
   bds2d:
     e_n: 0.6
@@ -55,9 +55,9 @@ campaigns:
     engine: bds2d
     bed: sand
     D_mm: [2]
-    theta_deg: [1, 2, 3, 4, 5, 6, 7, 8, 10, 12]
+    theta_deg: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14]
     Xi_cm: [0.2]
-    n_balls: 400
+    n_balls: 1000
   median_sweep:      # Fig. 4
     engine: dem3d
     bed: sand

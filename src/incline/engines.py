@@ -20,7 +20,8 @@ def params(engine, settings):
             contact_law=settings["contact_law"], clip_normal=settings["clip_normal_force"],
         )
     if engine == "bds2d":
-        return bds2d.Params(e_n=settings["e_n"], mu=settings["mu"], g=settings.get("g_m_s2", 9.81))
+        return bds2d.Params(e_n=settings["e_n"], mu=settings["mu"], g=settings.get("g_m_s2", 9.81),
+                            line_per_ball=settings.get("line_per_ball", True))
     raise ValueError(f"unknown engine {engine!r}")
 
 
