@@ -11,6 +11,8 @@ rule cube:
         campaign=lambda w: plain(config["campaigns"][w.campaign]),
     log:
         "logs/cube/{campaign}.log",
+    benchmark:
+        "benchmarks/out/cube/{campaign}.tsv"
     threads: 1
     resources:
         mem_mb=1000,

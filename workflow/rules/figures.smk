@@ -44,6 +44,8 @@ rule figure:
                            if k not in ("campaign", "traces")},
     log:
         "logs/figure/{fig}_{module}.log",
+    benchmark:
+        "benchmarks/out/figure/{fig}_{module}.tsv"
     script:
         "../scripts/figure.py"
 
@@ -59,6 +61,8 @@ rule regime_map:
         campaigns=list(config["campaigns"]),
     log:
         "logs/figure/regime_map.log",
+    benchmark:
+        "benchmarks/out/figure/regime_map.tsv"
     script:
         "../scripts/regime_map.py"
 
@@ -72,5 +76,7 @@ rule bed_figure:
         pdf="results/figures/bed_{bed}.pdf",
     log:
         "logs/figure/bed_{bed}.log",
+    benchmark:
+        "benchmarks/out/figure/bed_{bed}.tsv"
     script:
         "../scripts/bed_figure.py"

@@ -17,6 +17,8 @@ rule fit:
         fit=plain(config["fit"]),
     log:
         "logs/fit/{campaign}.log",
+    benchmark:
+        "benchmarks/out/fit/{campaign}.tsv"
     threads: 1
     resources:
         mem_mb=1000,
@@ -36,6 +38,8 @@ rule table1:
         tex="results/tables/table1.tex",
     log:
         "logs/table1.log",
+    benchmark:
+        "benchmarks/out/table1/table1.tsv"
     script:
         "../scripts/table1.py"
 
@@ -62,5 +66,7 @@ rule scorecard:
         fits=scored_fits(),
     log:
         "logs/scorecard.log",
+    benchmark:
+        "benchmarks/out/scorecard/scorecard.tsv"
     script:
         "../scripts/scorecard.py"

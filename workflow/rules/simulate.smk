@@ -42,6 +42,8 @@ rule trace:
         run=trace_settings,
     log:
         "logs/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.log",
+    benchmark:
+        "benchmarks/out/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.tsv"
     threads: 1
     resources:
         mem_mb=800,
