@@ -40,6 +40,8 @@ def test_sigkill_mid_batch_then_rerun_completes(tiny):
     os.killpg(job.pid, signal.SIGKILL)
     job.wait()
     assert not (tiny / BATCH).exists(), "a killed batch left its output in place"
+    # A killed Snakemake cannot release its lock; --unlock is its documented recovery step.
+    snakemake(tiny, "--unlock")
     snakemake(tiny, "--cores", "1", BATCH)
     balls = xr.load_dataset(tiny / BATCH)
     assert balls.sizes["ball"] == 60
