@@ -2,7 +2,7 @@
 
 Run:  python benchmarks/roughness_calibration.py sand [--jitter-mm 0 0.05 0.1 0.15 0.2]
           [--layer 0 0.02 0.05 0.1] [--radii-mm 0.20 0.25] [--bed-seed 1] [--balls 100] [--length-cm 30]
-      python benchmarks/roughness_calibration.py md [--jitter-mm 0 0.05 0.1 0.2] [--balls 30]
+      python benchmarks/roughness_calibration.py md [--jitter-mm 0 0.05 0.1 0.2] [--balls 30] [--traces 2]
 Writes benchmarks/out/roughness_calibration.csv (one row per bed setting and reference point; appended,
 so that several invocations build one table), roughness_calibration_summary.csv (one row per sand
 bed setting: α(3.5°), α(5°), θ_T, the loss below) and roughness_calibration_md.csv. One numba thread.
@@ -210,6 +210,33 @@ def md(args):
                     print(f"  => mean L = {slope:.4g} cm/(cm/s)² · V_i² + {icpt:.3g} cm, R² {rr:.3f} "
                           f"(K_eff = 1/(2 slope) = {1 / (2 * slope) / 100:.3g} m/s²)", flush=True)
                 append_rows(path, rows, FIELDS)
+                if args.traces:
+                    jumps_then_rolling(bed, params, args.traces)
+
+
+def jumps_then_rolling(bed, params, n):
+    """The paper's Sec. V picture from traces: most of L in long early jumps, then small bounces/rolling.
+
+    Per ball: the longest flight (in D), the share of L flown in flights longer than R, the share of L
+    covered before small_bounce_time (the end of the last flight >= R) and the speed then (paper: ~7 cm/s).
+    """
+    rng = np.random.default_rng(5)
+    for D, th, V_i in MD_POINTS[1:]:
+        out = []
+        for y in rng.uniform(0.0, float(bed.attrs["width"]), n):
+            p0, v0, w0 = dem3d.launch_state(bed, D, V_i, y, params, th)
+            tr = dem3d.trace(bed, D, th, p0, v0, w0, params, sample_dt=1e-3)
+            L = tr.attrs["stop_distance"]
+            fl = tr["flight_length"].values
+            tsb = tr.attrs["small_bounce_time"]
+            x_sb = float(tr["x"].interp(time=tsb)) if np.isfinite(tsb) else np.nan
+            v_sb = float(np.hypot(tr["vx"].interp(time=tsb), tr["vz"].interp(time=tsb))) if np.isfinite(tsb) else np.nan
+            out.append((tr.attrs["status_name"], L, fl.max() / D if fl.size else 0.0,
+                        fl[fl >= D / 2].sum() / L if L > 0 else np.nan, x_sb / L if L > 0 else np.nan, v_sb))
+        print(f"  trace V_i {V_i * 100:.0f} cm/s: " + "; ".join(
+            f"{st} L {L * 100:.1f} cm, longest flight {mf:.1f} D, flown in flights >= R {fr:.2f}, "
+            f"L covered before small bounces {xs:.2f}, speed then {vs * 100:.1f} cm/s"
+            for st, L, mf, fr, xs, vs in out), flush=True)
 
 
 def main():
@@ -221,6 +248,7 @@ def main():
     ap.add_argument("--bed-seed", type=int, nargs="+", default=None)
     ap.add_argument("--balls", type=int, default=None)
     ap.add_argument("--length-cm", type=float, default=None)
+    ap.add_argument("--traces", type=int, default=0, help="md only: traced balls per V_i for the jump picture")
     args = ap.parse_args()
     numba.set_num_threads(1)
     os.makedirs(OUT, exist_ok=True)
