@@ -4,13 +4,16 @@ seed: 19980501
 batch_size: 50
 
 beds:
-  sand:            # the experiments' surface: glued sand grains, r 0.20-0.25 mm, compacity 0.8
+  sand:            # the experiments' surface: glued sand grains (paper: r 0.20-0.25 mm), compacity 0.8
     length_cm: 50
     width_cm: 2
-    r_min_mm: 0.20
-    r_max_mm: 0.25
+    # Calibrated roughness (benchmarks/roughness_calibration.md): spheres of the paper's sizes all resting
+    # on the base are far smoother than glued sand; a wider radius range about the same mean (0.225 mm)
+    # and a height jitter stand in for irregular grains and glue depth, and match alpha(3.5, 5 deg).
+    r_min_mm: 0.125
+    r_max_mm: 0.325
     fraction: 0.80
-    height_jitter_mm: 0.0
+    height_jitter_mm: 0.125
     seed: 1
   md:              # the paper's MD surface: 1 mm grains
     length_cm: 50
@@ -18,7 +21,7 @@ beds:
     r_min_mm: 0.5
     r_max_mm: 0.5
     fraction: 0.80
-    height_jitter_mm: 0.0
+    height_jitter_mm: 0.2   # calibrated: traps every 5 mm ball at 1 deg, L linear in V_i^2
     seed: 2
 
 engines:

@@ -1,14 +1,15 @@
 # The paper's statistics: 700 balls per point where the paper released 20 balls x 35 times,
-# 100 balls for Fig. 5, 60 per speed for the MD of Fig. 9. Otherwise as config/config.yaml.
+# 100 balls for Fig. 5, 60 per speed for the MD of Fig. 9; denser angle grids near theta_T.
+# Beds and engines as config/config.yaml (see its comments for the calibrated roughness).
 # snakemake --cores N --configfile config/paper.yaml
 seed: 19980501
 batch_size: 50
 beds:
-  sand: {length_cm: 50, width_cm: 2, r_min_mm: 0.2, r_max_mm: 0.25, fraction: 0.8, height_jitter_mm: 0.0, seed: 1}
-  md: {length_cm: 50, width_cm: 2, r_min_mm: 0.5, r_max_mm: 0.5, fraction: 0.8, height_jitter_mm: 0.0, seed: 2}
+  sand: {length_cm: 50, width_cm: 2, r_min_mm: 0.125, r_max_mm: 0.325, fraction: 0.8, height_jitter_mm: 0.125, seed: 1}
+  md: {length_cm: 50, width_cm: 2, r_min_mm: 0.5, r_max_mm: 0.5, fraction: 0.8, height_jitter_mm: 0.2, seed: 2}
 engines:
-  dem3d: {e_n: 0.6, mu: 0.13, t_c_s: 5.0e-05, dt_per_t_c: 0.02, contact_law: linear, clip_normal_force: true, v_stop_cm_s: 0.5,
-    t_rest_s: 0.05, t_max_s: 20}
+  dem3d: {e_n: 0.6, mu: 0.13, t_c_s: 5.0e-05, dt_per_t_c: 0.02, contact_law: linear, clip_normal_force: false, v_stop_cm_s: 0.1,
+    t_rest_s: 0.1, t_max_s: 20}
   bds2d: {e_n: 0.6, mu: 0.13}
 campaigns:
   histograms:
@@ -29,7 +30,7 @@ campaigns:
     engine: bds2d
     bed: sand
     D_mm: [2]
-    theta_deg: [1, 2, 3, 4, 5, 6, 7, 8, 10, 12]
+    theta_deg: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14]
     Xi_cm: [0.2]
     n_balls: 2000
   median_sweep:
