@@ -38,6 +38,7 @@ engines:
   bds2d:
     e_n: 0.6
     mu: 0.13
+    batch_size: 500   # ~1 ms per ball: big batches keep the job count (and Snakemake's overhead) small
 
 campaigns:
   histograms:        # Fig. 1

@@ -10,7 +10,7 @@ beds:
 engines:
   dem3d: {e_n: 0.6, mu: 0.13, t_c_s: 5.0e-05, dt_per_t_c: 0.02, contact_law: linear, clip_normal_force: false, v_stop_cm_s: 0.1,
     t_rest_s: 0.1, t_max_s: 20}
-  bds2d: {e_n: 0.6, mu: 0.13}
+  bds2d: {e_n: 0.6, mu: 0.13, batch_size: 500}
 campaigns:
   histograms:
     engine: dem3d

@@ -1,6 +1,6 @@
 """The pipeline's config, read as plain dicts: checks the schema cannot express, and the grid.
 
-Public: ConfigError, check, fmt, campaign_points, trace_points, batch_count.
+Public: ConfigError, check, fmt, campaign_points, trace_points, batch_size, batch_count, engine_settings.
 Points are tuples of canonical strings (D in mm, θ in degrees, X_i in cm), exactly as they appear
 in result paths, so the Snakemake rules and the library agree on every file name.
 """
@@ -68,6 +68,17 @@ def campaign_points(config, name):
             for D in campaign["D_mm"]
             for theta in campaign["theta_deg"]
             for Xi in runups_cm(campaign, theta, g)]
+
+
+def batch_size(config, engine):
+    """Balls per batch file of an engine: its own `batch_size` (a cheap engine wants big batches, so the
+    number of jobs stays small), else the global one."""
+    return config["engines"][engine].get("batch_size", config["batch_size"])
+
+
+def engine_settings(config, engine):
+    """An engine's physics settings: its config slice without the batch size."""
+    return {key: value for key, value in config["engines"][engine].items() if key != "batch_size"}
 
 
 def batch_count(n_balls, batch_size):

@@ -33,7 +33,7 @@ def tree(finished, tmp_path):
 def batch_outputs(config, campaign, batches=None):
     c = config["campaigns"][campaign]
     from incline import config as grid
-    n = grid.batch_count(c["n_balls"], config["batch_size"])
+    n = grid.batch_count(c["n_balls"], grid.batch_size(config, c["engine"]))
     return {("simulate", f"results/sims/{c['engine']}/{c['bed']}/D{D}/theta{t}/Xi{X}/batch{b}.nc")
             for D, t, X in grid.campaign_points(config, campaign) for b in (batches or range(n))}
 

@@ -57,7 +57,7 @@ def plain(value):
 def batch_paths(name):
     """Every batch file a campaign needs."""
     c = config["campaigns"][name]
-    n = grid.batch_count(c["n_balls"], config["batch_size"])
+    n = grid.batch_count(c["n_balls"], grid.batch_size(config, c["engine"]))
     return [f"results/sims/{c['engine']}/{c['bed']}/D{D}/theta{theta}/Xi{Xi}/batch{b}.nc"
             for D, theta, Xi in grid.campaign_points(config, name) for b in range(n)]
 

@@ -8,8 +8,8 @@ rule simulate:
     output:
         "results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
     params:
-        engine=lambda w: plain(config["engines"][w.engine]),
-        batch_size=config["batch_size"],
+        engine=lambda w: plain(grid.engine_settings(config, w.engine)),
+        batch_size=lambda w: grid.batch_size(config, w.engine),
         seed=config["seed"],
     log:
         "logs/simulate/{engine}/{bed}/D{D}_theta{theta}_Xi{Xi}_b{batch}.log",
@@ -38,7 +38,7 @@ rule trace:
     output:
         "results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
     params:
-        engine=lambda w: plain(config["engines"][w.engine]),
+        engine=lambda w: plain(grid.engine_settings(config, w.engine)),
         run=trace_settings,
     log:
         "logs/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.log",

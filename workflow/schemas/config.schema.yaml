@@ -64,6 +64,7 @@ properties:
           t_max_s: {$ref: "#/$defs/positive"}
           g_m_s2: {type: number, minimum: 0, default: 9.81}
           density_kg_m3: {$ref: "#/$defs/positive", default: 7850}
+          batch_size: {type: integer, minimum: 1, description: "balls per batch file for this engine"}
       bds2d:
         type: object
         additionalProperties: false
@@ -73,6 +74,7 @@ properties:
           mu: {type: number, minimum: 0}
           g_m_s2: {type: number, minimum: 0, default: 9.81}
           line_per_ball: {type: boolean, default: true}
+          batch_size: {type: integer, minimum: 1, description: "balls per batch file for this engine"}
 
   campaigns:
     type: object
