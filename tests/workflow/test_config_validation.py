@@ -50,3 +50,9 @@ def test_default_config_plans_every_stage(workflow_copy):
     assert {out for rule, out in jobs if rule == "cube"} == {f"results/cubes/{c}.nc" for c in config["campaigns"]}
     figures = {out for rule, out in jobs if rule == "figure"}
     assert len(figures) == len([f for f in config["figures"] if f != "table1"])
+
+
+def test_slurm_profile_plans_the_default_workflow(workflow_copy):
+    """The SLURM profile (executor plugin, per-rule resources, grouped batches) passes a dry run."""
+    result = snakemake(workflow_copy, "--profile", "profiles/slurm", "-n")
+    assert "simulate" in result.output and "Job stats" in result.output

@@ -150,3 +150,24 @@ def test_fresh_run_on_one_core_and_one_thread_gives_identical_cubes(finished, tm
         for cube in (ours, theirs):
             cube.attrs.pop("git_commit")  # provenance: other commits may land between the two runs
         xr.testing.assert_identical(ours, theirs)
+
+
+def test_forcerun_of_a_figure_rebuilds_identical_bytes(tree):
+    stem = "results/figures/fig01_stopping_histograms"
+    before = {ext: (tree / f"{stem}.{ext}").read_bytes() for ext in ("png", "pdf")}
+    snakemake(tree, "--cores", "1", "--forcerun", "figure", f"{stem}.png")
+    for ext, content in before.items():
+        assert (tree / f"{stem}.{ext}").read_bytes() == content, ext
+    assert planned(tree) == set()
+
+
+def test_report_holds_every_figure_table_and_scorecard(tree):
+    snakemake(tree, "--report", "results/report.html")
+    report = (tree / "results" / "report.html").read_text(errors="replace")
+    config = read_config(tree)
+    from incline.figures import FIGURES
+    for fig in config["figures"]:
+        name = "table1.csv" if fig == "table1" else f"{fig}_{FIGURES[fig]}.png"
+        assert name in report, name
+    for name in ("scorecard.md", "regime_map.png", "bed_sand.png"):
+        assert name in report, name
