@@ -15,6 +15,14 @@ beds:
     fraction: 0.80
     height_jitter_mm: 0.125
     seed: 1
+  sand_spheres:    # the paper's grain sizes as they are: the 2D model's line (Fig. 3) and a smooth-bed reference
+    length_cm: 50
+    width_cm: 2
+    r_min_mm: 0.20
+    r_max_mm: 0.25
+    fraction: 0.80
+    height_jitter_mm: 0.0
+    seed: 3
   md:              # the paper's MD surface: 1 mm grains
     length_cm: 50
     width_cm: 2
@@ -57,7 +65,7 @@ campaigns:
     n_balls: 100
   stochastic:        # Fig. 3
     engine: bds2d
-    bed: sand
+    bed: sand_spheres
     D_mm: [2]
     theta_deg: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14]
     Xi_cm: [0.2]

@@ -6,6 +6,7 @@ seed: 19980501
 batch_size: 50
 beds:
   sand: {length_cm: 50, width_cm: 2, r_min_mm: 0.125, r_max_mm: 0.325, fraction: 0.8, height_jitter_mm: 0.125, seed: 1}
+  sand_spheres: {length_cm: 50, width_cm: 2, r_min_mm: 0.2, r_max_mm: 0.25, fraction: 0.8, height_jitter_mm: 0.0, seed: 3}
   md: {length_cm: 50, width_cm: 2, r_min_mm: 0.5, r_max_mm: 0.5, fraction: 0.8, height_jitter_mm: 0.2, seed: 2}
 engines:
   dem3d: {e_n: 0.6, mu: 0.13, t_c_s: 5.0e-05, dt_per_t_c: 0.02, contact_law: linear, clip_normal_force: false, v_stop_cm_s: 0.1,
@@ -28,7 +29,7 @@ campaigns:
     n_balls: 700
   stochastic:
     engine: bds2d
-    bed: sand
+    bed: sand_spheres
     D_mm: [2]
     theta_deg: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14]
     Xi_cm: [0.2]
