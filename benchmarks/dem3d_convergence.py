@@ -1,8 +1,9 @@
 """dem3d: does the stop-distance distribution depend on t_c or dt? (issue 3, DESIGN §4)
 
 Run:  python benchmarks/dem3d_convergence.py [--balls 200] [--theta 2.0] [--D 2e-3] [--Xi 0.002]
-Three batches at one reference point on a sand bed (beds.generate: r 0.20–0.25 mm, fraction 0.8,
-0.3 m × 0.02 m, seed 1): the default (t_c = 5e-5 s, dt = t_c/50), t_c halved (dt = t_c/50 with it),
+                                            [--radii-mm 0.20 0.25] [--jitter-mm 0]
+Three batches at one reference point on a sand bed (beds.generate: r 0.20–0.25 mm by default, fraction
+0.8, 0.3 m × 0.02 m, seed 1; the config's calibrated bed is --radii-mm 0.125 0.325 --jitter-mm 0.125): the default (t_c = 5e-5 s, dt = t_c/50), t_c halved (dt = t_c/50 with it),
 and dt halved (t_c kept). Each batch draws its launch positions from its own seed, so the samples are
 independent, as the two-sample Kolmogorov–Smirnov and Anderson–Darling tests assume. Escaped balls
 are censored at the plane's end in every batch alike, which leaves both tests valid.
@@ -24,8 +25,11 @@ def main():
     ap.add_argument("--theta", type=float, default=2.0)
     ap.add_argument("--D", type=float, default=2e-3)
     ap.add_argument("--Xi", type=float, default=0.002)
+    ap.add_argument("--radii-mm", type=float, nargs=2, default=(0.20, 0.25))
+    ap.add_argument("--jitter-mm", type=float, default=0.0)
     args = ap.parse_args()
-    bed = beds.generate(0.3, 0.02, 0.20e-3, 0.25e-3, 0.8, 1)
+    r_min, r_max = (r / 1000 for r in args.radii_mm)
+    bed = beds.generate(0.3, 0.02, r_min, r_max, 0.8, 1, height_jitter=args.jitter_mm / 1000)
     V = launch.speed_from_runup(args.Xi, args.theta)
     base = dem3d.Params(t_max=20.0)
     variants = {
