@@ -1,14 +1,20 @@
 """Per-rule job counts, job seconds and peak memory of a finished run, from Snakemake's benchmark files.
 
-    python benchmarks/pipeline_summary.py [RUN_DIR]        # RUN_DIR defaults to the checkout
+    python benchmarks/pipeline_summary.py [RUN_DIR [RUN_CONFIG OTHER_CONFIG]]
 
-Reads RUN_DIR/benchmarks/out/<rule>/**.tsv (written by each rule's `benchmark:`), and for the
-simulate rule also the per-engine cost per ball, which is what extrapolates to config/paper.yaml.
+Reads RUN_DIR/benchmarks/out/<rule>/**.tsv (written by each rule's `benchmark:`). Given the config of
+that run and another (e.g. config/config.yaml and config/paper.yaml), it also extrapolates the other's
+simulation cost: each point's measured seconds per ball (the mean over its campaign where the point
+was not run) times the balls the other config asks for, in core-seconds.
 """
 import csv
 import sys
 from collections import defaultdict
 from pathlib import Path
+
+import yaml
+
+from incline import config as grid
 
 
 def rows(run_dir):
@@ -32,5 +38,38 @@ def main(run_dir="."):
         print(f"{rule:<10} {engine:<7} {n:>5} {seconds:>9.1f} {seconds / n:>7.2f} {rss:>12.0f}")
 
 
+def seconds_per_ball(run_dir, config):
+    """Measured job seconds per ball at each simulated point, keyed like the batch paths."""
+    cost = defaultdict(list)
+    for path in Path(run_dir, "benchmarks", "out", "simulate").rglob("*.tsv"):
+        engine, bed = path.parts[-3], path.parts[-2]
+        point = path.stem.rsplit("_b", 1)[0]
+        with open(path) as handle:
+            seconds = float(list(csv.DictReader(handle, delimiter="\t"))[-1]["s"])
+        cost[(engine, bed, point)].append(seconds / grid.batch_size(config, engine))
+    return {key: sum(v) / len(v) for key, v in cost.items()}
+
+
+def extrapolate(run_dir, run_config, other_config):
+    run, other = (yaml.safe_load(Path(p).read_text()) for p in (run_config, other_config))
+    cost = seconds_per_ball(run_dir, run)
+    total = 0.0
+    print(f"\n{'campaign':<20} {'balls':>8} {'core-s (est.)':>14}")
+    for name, campaign in other["campaigns"].items():
+        keys = [(campaign["engine"], campaign["bed"], f"D{D}_theta{t}_Xi{X}")
+                for D, t, X in grid.campaign_points(other, name)]
+        known = [cost[k] for k in keys if k in cost]
+        if not known:
+            print(f"{name:<20} {'':>8} {'no measured point':>14}")
+            continue
+        mean = sum(known) / len(known)
+        seconds = sum(cost.get(k, mean) for k in keys) * campaign["n_balls"]
+        total += seconds
+        print(f"{name:<20} {len(keys) * campaign['n_balls']:>8} {seconds:>14.0f}")
+    print(f"{'total':<20} {'':>8} {total:>14.0f}  (points shared between campaigns counted in each)")
+
+
 if __name__ == "__main__":
-    main(*sys.argv[1:])
+    main(*sys.argv[1:2])
+    if len(sys.argv) == 4:
+        extrapolate(*sys.argv[1:4])
