@@ -14,7 +14,7 @@ CASES = {
                             "campaigns.histograms.theta_deg"),
     "angle of 0 degrees": (lambda c: c["campaigns"]["alpha_sweep"].update(theta_deg=[0, 2]),
                            "campaigns.alpha_sweep.theta_deg"),
-    "r_min above r_max": (lambda c: c["beds"]["sand"].update(r_min_mm=0.3), "beds.sand"),
+    "r_min above r_max": (lambda c: c["beds"]["sand"].update(r_min_mm=0.5, r_max_mm=0.4), "beds.sand"),
     "fraction above 0.84": (lambda c: c["beds"]["sand"].update(fraction=0.9), "beds.sand.fraction"),
     "fraction of zero": (lambda c: c["beds"]["md"].update(fraction=0), "beds.md.fraction"),
     "empty list": (lambda c: c["campaigns"]["histograms"].update(Xi_cm=[]), "campaigns.histograms.Xi_cm"),
