@@ -45,11 +45,10 @@ def test_default_config_plans_every_stage(workflow_copy):
     config = read_config(workflow_copy)
     jobs = planned(workflow_copy)
     rules = {rule for rule, _ in jobs}
-    assert rules == {"bed", "bed_figure", "simulate", "trace", "cube", "fit", "figure", "regime_map",
-                     "table1", "scorecard"}
+    paper_figures = {f"figure_{fig}" for fig in config["figures"] if fig != "table1"}
+    assert rules == {"bed", "bed_figure", "simulate", "trace", "cube", "fit", "regime_map",
+                     "table1", "scorecard"} | paper_figures
     assert {out for rule, out in jobs if rule == "cube"} == {f"results/cubes/{c}.nc" for c in config["campaigns"]}
-    figures = {out for rule, out in jobs if rule == "figure"}
-    assert len(figures) == len([f for f in config["figures"] if f != "table1"])
 
 
 def test_slurm_profile_plans_the_default_workflow(workflow_copy):

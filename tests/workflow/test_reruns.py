@@ -50,7 +50,7 @@ def downstream(config, campaigns, traces=False):
             if fig == "table1":
                 jobs.add(("table1", "results/tables/table1.csv"))
             else:
-                jobs.add(("figure", f"results/figures/{fig}_{FIGURES[fig]}.png"))
+                jobs.add((f"figure_{fig}", f"results/figures/{fig}_{FIGURES[fig]}.png"))
             scored |= fig in {f"fig{n:02d}" for n in range(1, 10)} or traces
     if campaigns:
         jobs.add(("regime_map", "results/figures/regime_map.png"))
@@ -82,7 +82,7 @@ def test_a_figure_option_reruns_that_figure_only(tree):
     config = read_config(tree)
     config["figures"]["fig01"]["bins"] = 7
     write_config(tree, config)
-    assert planned(tree) == {("figure", "results/figures/fig01_stopping_histograms.png")}
+    assert planned(tree) == {("figure_fig01", "results/figures/fig01_stopping_histograms.png")}
 
 
 def dem3d_campaigns(config):
@@ -126,7 +126,7 @@ def test_editing_the_dem3d_source_reruns_dem3d_work_only(tree):
 def test_editing_a_figure_module_reruns_that_figure_only(tree):
     with open(tree / "src" / "incline" / "figures" / "stopping_histograms.py", "a") as handle:
         handle.write("\n# an edit\n")
-    assert planned(tree) == {("figure", "results/figures/fig01_stopping_histograms.png")}
+    assert planned(tree) == {("figure_fig01", "results/figures/fig01_stopping_histograms.png")}
 
 
 def cube_targets(config):
@@ -155,7 +155,7 @@ def test_fresh_run_on_one_core_and_one_thread_gives_identical_cubes(finished, tm
 def test_forcerun_of_a_figure_rebuilds_identical_bytes(tree):
     stem = "results/figures/fig01_stopping_histograms"
     before = {ext: (tree / f"{stem}.{ext}").read_bytes() for ext in ("png", "pdf")}
-    snakemake(tree, "--cores", "1", "--forcerun", "figure", f"{stem}.png")
+    snakemake(tree, "--cores", "1", "--forcerun", f"{stem}.png")
     for ext, content in before.items():
         assert (tree / f"{stem}.{ext}").read_bytes() == content, ext
     assert planned(tree) == set()

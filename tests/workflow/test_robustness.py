@@ -1,5 +1,6 @@
 """A killed batch never counts as done, and an engine failure fails its job loudly."""
 import os
+import re
 import shutil
 import signal
 import subprocess
@@ -54,10 +55,12 @@ def test_engine_error_fails_the_job_naming_point_and_ball(tiny):
     write_config(tiny, config)
     result = snakemake(tiny, "--cores", "1", "results/cubes/sweep.nc", check=False)
     assert result.returncode != 0
-    log = _read(tiny / LOG)
-    assert "D=2 mm theta=3.5 deg Xi=0.2 cm batch 0: ball" in log, log[-2000:]
+    logs = "".join(_read(path) for path in (tiny / "logs" / "simulate").rglob("*.log"))
+    assert re.search(r"BatchError: dem3d D=2 mm theta=(3\.5|5) deg Xi=0\.2 cm batch 0: ball \d+ failed", logs), logs[-2000:]
+    assert "overlap" in logs  # the engine's reason travels with it
+    assert "BatchError" in result.output
     assert not (tiny / "results" / "cubes" / "sweep.nc").exists()
-    assert not (tiny / BATCH).exists()
+    assert not list((tiny / "results" / "sims").rglob("*.nc"))
 
 
 def test_long_batches_log_progress_rate_and_eta(tiny):

@@ -21,33 +21,35 @@ def figure_targets():
     return paper + tables + beds + figure_files("regime_map") + ["results/scorecard.md"]
 
 
-def figure_inputs(w):
-    options = config["figures"][w.fig]
+def figure_inputs(fig):
+    options = config["figures"][fig]
     if "traces" in options:
-        return {"traces": trace_paths(options["traces"]), "code": figure_code(FIGURES[w.fig])}
+        return {"traces": trace_paths(options["traces"]), "code": figure_code(FIGURES[fig])}
     name = options["campaign"]
-    return {"cube": f"results/cubes/{name}.nc", "fit": f"results/fits/{name}.nc",
-            "code": figure_code(FIGURES[w.fig])}
+    return {"cube": f"results/cubes/{name}.nc", "fit": f"results/fits/{name}.nc", "code": figure_code(FIGURES[fig])}
 
 
-rule figure:
-    input:
-        unpack(figure_inputs),
-    output:
-        png=report("results/figures/{fig}_{module}.png", caption="../report/{fig}.rst", category="Paper figures"),
-        pdf="results/figures/{fig}_{module}.pdf",
-    wildcard_constraints:
-        fig=r"fig[0-9]{2}",
-        module="[a-z_]+",
-    params:
-        options=lambda w: {k: plain(v) for k, v in config["figures"][w.fig].items()
-                           if k not in ("campaign", "traces")},
-    log:
-        "logs/figure/{fig}_{module}.log",
-    benchmark:
-        "benchmarks/out/figure/{fig}_{module}.tsv"
-    script:
-        "../scripts/figure.py"
+# One rule per paper figure, so each output carries its own report caption (captions take no wildcards).
+for fig in (f for f in config["figures"] if f != "table1"):
+    stem = f"{fig}_{FIGURES[fig]}"
+
+    rule:
+        name:
+            f"figure_{fig}"
+        input:
+            **figure_inputs(fig),
+        output:
+            png=report(f"results/figures/{stem}.png", caption=f"../report/{fig}.rst", category="Paper figures"),
+            pdf=f"results/figures/{stem}.pdf",
+        params:
+            fig=fig,
+            options={k: plain(v) for k, v in config["figures"][fig].items() if k not in ("campaign", "traces")},
+        log:
+            f"logs/figure/{stem}.log",
+        benchmark:
+            f"benchmarks/out/figure/{stem}.tsv"
+        script:
+            "../scripts/figure.py"
 
 
 rule regime_map:
