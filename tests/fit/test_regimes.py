@@ -27,3 +27,13 @@ def test_thresholds_are_parameters():
     assert fit.classify_regime(status, air)[0] == fit.REGIME_A
     assert fit.classify_regime(status, air, trapped_A=0.75)[0] == fit.REGIME_B
     assert fit.classify_regime(status, air, airborne_C=0.25)[0] == fit.REGIME_C
+
+
+def test_grain_to_grain_hops_are_not_regime_C():
+    """Airborne most of the time but in hops shorter than a radius (a ball rolling over small grains) is B;
+    the same airborne time in jumps of several radii is C."""
+    status = np.ones((2, 4))
+    air = np.full((2, 4), 0.9)
+    spacing = np.array([[0.1] * 4, [3.0] * 4])
+    assert list(fit.classify_regime(status, air, spacing)) == [fit.REGIME_B, fit.REGIME_C]
+    assert fit.classify_regime(status, air, spacing, jump_C=5.0)[1] == fit.REGIME_B

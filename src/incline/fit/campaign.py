@@ -8,7 +8,7 @@ import xarray as xr
 
 from ..records import ERROR, ESCAPED, TIMEOUT, TRAPPED
 from .phenomenological import phenomenological
-from .regimes import AIRBORNE_C, REGIME_ATTRS, TRAPPED_A, classify_regime
+from .regimes import AIRBORNE_C, JUMP_C, REGIME_ATTRS, TRAPPED_A, classify_regime
 from .survival import kaplan_meier_median, mean_trapped
 from .tails import MIN_EVENTS, exponential_tail
 from .transition import L_star_divergence, transition_angle
@@ -27,6 +27,7 @@ DEFAULTS = {
     "theta_T_ci": "balls",   # "balls" (α bootstrap replicates) or "parametric" (α ± SE)
     "trapped_A": TRAPPED_A,  # regime thresholds, see regimes.classify_regime
     "airborne_C": AIRBORNE_C,
+    "jump_C": JUMP_C,
 }
 
 _UNITS = {
@@ -97,7 +98,8 @@ def fit_campaign(cube, settings=None):
     settings: plain dict, keys (defaults in DEFAULTS):
       L0 ("auto" or m), n_boot (200), seed (0), min_events (5), min_theta (3), min_Xi (3),
       phenom_theta (2.0 degree) and phenom_theta_tol (0.25 degree), phenom_viscous ("auto",
-      "per_D" or "shared"), theta_T_ci ("balls" or "parametric"), trapped_A (0.5), airborne_C (0.5).
+      "per_D" or "shared"), theta_T_ci ("balls" or "parametric"), trapped_A (0.5), airborne_C (0.5),
+      jump_C (1.0 ball radius).
     A per-D friction fit is physical when K > 0, a > 0 and V_l is a real root; "auto" refits the
     others with a and V_min of the largest physical D.
     Across-θ fits run per (D, Xi) when the campaign has ≥ min_theta angles; the friction model per D
@@ -162,7 +164,11 @@ def fit_campaign(cube, settings=None):
                 out["L_mean"][i, t, x], out["L_mean_se"][i, t, x], out["L_std"][i, t, x] = m, se, sd
                 if not np.isfinite(se):
                     reasons["L_mean"].append(f"{where}: fewer than 2 trapped balls")
-    regime = classify_regime(status, air, trapped_A=s["trapped_A"], airborne_C=s["airborne_C"])
+    with np.errstate(invalid="ignore", divide="ignore"):
+        spacing = (cube["stop_distance"] / cube["n_collisions"].where(cube["n_collisions"] > 0)
+                   / (cube["D"] / 2)).transpose("D", "theta", "Xi", "ball").values.astype(np.float64)
+    regime = classify_regime(status, air, spacing, trapped_A=s["trapped_A"], airborne_C=s["airborne_C"],
+                             jump_C=s["jump_C"])
 
     coords = {c: cube[c] for c in ("D", "theta", "Xi")}
     ds = xr.Dataset(coords=coords)
