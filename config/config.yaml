@@ -76,14 +76,14 @@ campaigns:
     D_mm: [1.6, 3, 10.3]
     theta_deg: [1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5]
     Xi_cm: [0.2]
-    n_balls: 50
+    n_balls: 100
   two_speeds:        # Fig. 5
     engine: dem3d
     bed: sand
     D_mm: [3]
     theta_deg: [2.7, 3.1, 3.4, 3.8, 4.1, 4.5, 4.9, 5.2, 5.6, 6]
     Xi_cm: [0.3, 20]
-    n_balls: 50
+    n_balls: 100
   runup_distributions:   # Fig. 6
     engine: dem3d
     bed: sand
