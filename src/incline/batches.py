@@ -17,10 +17,11 @@ class BatchError(RuntimeError):
     """The engine reported a numerical failure; the message names the point and the ball."""
 
 
-def _progress_logger(log, n_total):
+def _progress_logger(log):
+    """A progress(n_done, n_total) callback that logs balls done, rate and ETA."""
     start = time.monotonic()
 
-    def report(n_done, _n_total=n_total):
+    def report(n_done, n_total):
         elapsed = time.monotonic() - start
         rate = n_done / elapsed if elapsed > 0 else float("nan")
         eta = (n_total - n_done) / rate if rate > 0 else float("nan")
@@ -37,7 +38,7 @@ def simulate(engine, bed_name, bed, D_mm, theta_deg, Xi_cm, batch, batch_size, s
     log.info("%s D=%s mm theta=%s deg Xi=%s cm batch %d: V_i = %.4g m/s, %d balls",
              engine, D_mm, theta_deg, Xi_cm, batch, V_i, batch_size)
     balls = engines.run_batch(engine, bed, D, theta, V_i, batch_size, seed, settings,
-                              progress=_progress_logger(log, batch_size))
+                              progress=_progress_logger(log))
     failed = np.flatnonzero(balls["status"].values == records.ERROR)
     if failed.size:
         first = int(failed[0])
