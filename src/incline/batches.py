@@ -70,7 +70,8 @@ def run_to_file(engine, bed_name, bed_path, out_path, D_mm, theta_deg, Xi_cm, ba
         balls = simulate(engine, bed_name, bed, D_mm, theta_deg, Xi_cm, int(batch), int(batch_size), settings,
                          global_seed, log)
         config_slice = {"engine": engine, "settings": settings, "batch_size": batch_size,
-                        "seed": global_seed, "bed": dict(bed.attrs)}
+                        "seed": global_seed,
+                        "bed": {"name": bed_name, "config_hash": bed.attrs.get("config_hash", "")}}
         balls.attrs.update(provenance.attrs(config_slice, seed=int(global_seed), engine=engine,
                                             bed=bed_name))
         provenance.write_netcdf(balls, out_path)

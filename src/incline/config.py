@@ -8,9 +8,6 @@ import math
 
 from incline.launch import runup_from_speed
 
-ENGINES = ("dem3d", "bds2d")
-
-
 class ConfigError(ValueError):
     """A config value the pipeline cannot run with; the message names the key."""
 
@@ -40,6 +37,9 @@ def check(config):
                 raise ConfigError(f"{section}.{name}.bed = {entry['bed']!r} is not a configured bed"
                                   f" (have: {', '.join(config['beds'])})")
     for name, entry in config["campaigns"].items():
+        if "V_i_cm_s" in entry and config["engines"][entry["engine"]].get("g_m_s2", 9.81) <= 0:
+            raise ConfigError(f"campaigns.{name}.V_i_cm_s needs gravity to set a run-up: "
+                              f"engines.{entry['engine']}.g_m_s2 must be > 0")
         for key, values in entry.items():
             if isinstance(values, list) and len({fmt(v) for v in values}) != len(values):
                 raise ConfigError(f"campaigns.{name}.{key}: two values are equal to six significant digits")

@@ -21,6 +21,7 @@ CASES = {
     "missing bed": (lambda c: c["campaigns"]["histograms"].update(bed="gravel"), "campaigns.histograms.bed"),
     "missing engine": (lambda c: c["campaigns"]["histograms"].update(engine="lattice_boltzmann"),
                        "campaigns.histograms.engine"),
+    "V_i campaign without gravity": (lambda c: c["engines"]["dem3d"].update(g_m_s2=0), "campaigns.md_energy.V_i_cm_s"),
     "figure naming a missing campaign": (lambda c: c["figures"]["fig01"].update(campaign="nowhere"),
                                          "figures.fig01.campaign"),
 }
