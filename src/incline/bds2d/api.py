@@ -181,9 +181,9 @@ def profile(line, D, theta_deg, seed=0, ball=0, params=None):
         gx, gr = gx[keep] - offsets[ball], gr[keep]
     p = _build_profile(gx, gr, gx.size, R, float(line.r_min + line.r_max), float(line.length),
                        math.radians(theta_deg), True, float(line.r_min), float(line.r_max))
-    names = ("kind", "grain", "cx", "cz", "rho", "xa", "xb", "psia", "psib")
-    ds = xr.Dataset({n_: ("piece", getattr(p, n_)) for n_ in names})
-    ds["top_x"] = ("piece", p.top_x)
+    names = ("kind", "grain", "cx", "cz", "rho", "xa", "xb", "psia", "psib", "top_x")
+    ds = xr.Dataset({name: ("piece", p.pieces[name].copy()) for name in names})
+    ds["kind"] = ds["kind"].astype(np.int8)
     ds["grain_x"] = ("line_grain", gx, {"units": "m"})
     ds["grain_r"] = ("line_grain", gr, {"units": "m"})
     return ds

@@ -19,7 +19,7 @@ from numba import njit
 
 from incline.records import ERROR, ESCAPED, TIMEOUT, TRAPPED
 
-from .envelope import GRAIN_SHEET
+from .envelope import ARC_PIECE, FLAT_PIECE, GRAIN_SHEET
 from .flight import _time_to
 from .state import ARC, ERR_MISSED, ERR_NONE, ERR_STUCK, ERR_T_MAX, FLIGHT, SLIDE, Ball
 
@@ -79,10 +79,11 @@ def _arc_time(phi0, phi1, C, B):
 
 
 @njit(cache=True, inline="always")
-def _arc_step(ball, t, t_max, prof, theta, g, length):
+def _arc_step(ball, t, t_max, theta, g, length, pieces):
     """Slide along the arc of piece ball.m to its next event: its end, a turning point or detachment."""
     m, psi, om = ball.m, ball.psi, ball.om
-    rr = prof.rho[m]
+    p = pieces[m]
+    rr = p.rho
     B = 2.0 * g / rr
     phi = psi + theta
     if om > 0.0:
@@ -97,7 +98,7 @@ def _arc_step(ball, t, t_max, prof, theta, g, length):
             s = -1.0
         else:
             return ball, t, 0.0, -1, TIMEOUT, ERR_STUCK
-    psi_end = prof.psib[m] if s > 0.0 else prof.psia[m]
+    psi_end = p.psib if s > 0.0 else p.psia
     cphi = math.cos(phi)
     if s * phi < 0.0:
         ctn = cphi + rr * om * om / (2.0 * g)
@@ -132,8 +133,8 @@ def _arc_step(ball, t, t_max, prof, theta, g, length):
         om = s * math.sqrt(max(w2, 0.0))
     sn = math.sin(psi)
     cs = math.cos(psi)
-    x = prof.cx[m] + rr * sn
-    z = prof.cz[m] + rr * cs
+    x = p.cx + rr * sn
+    z = p.cz + rr * cs
     vx = rr * om * cs
     vz = -rr * om * sn
     mode = ball.mode
@@ -142,21 +143,22 @@ def _arc_step(ball, t, t_max, prof, theta, g, length):
         mode = FLIGHT
     elif ev == 0:
         mn = m + 1 if s > 0.0 else m - 1
-        if mn < 0 or mn >= prof.kind.size:
+        if mn < 0 or mn >= pieces.size:
             return Ball(mode, m, x, z, vx, vz, psi, om), t, dt, -1, ERROR, ERR_MISSED
+        q = pieces[mn]
         if s > 0.0:
-            x = prof.xb[m]
+            x = p.xb
         else:
-            x = prof.xa[m]
-        if prof.beyond[mn] and s > 0.0:
+            x = p.xa
+        if q.beyond and s > 0.0:
             return Ball(mode, m, length, z, vx, vz, psi, om), t, dt, -1, ESCAPED, ERR_NONE
-        sm = prof.smooth[m] if s > 0.0 else prof.smooth[mn]
+        sm = p.smooth if s > 0.0 else q.smooth
         if sm:
-            if prof.kind[mn] == 1:
+            if q.kind == FLAT_PIECE:
                 mode = SLIDE
                 vx = rr * om
                 vz = 0.0
-                z = prof.cz[mn]
+                z = q.cz
         else:
             collided = mn
         m = mn
@@ -164,23 +166,24 @@ def _arc_step(ball, t, t_max, prof, theta, g, length):
 
 
 @njit(cache=True, inline="always")
-def _slide_step(ball, t, t_max, prof, theta, g, ax, length):
+def _slide_step(ball, t, t_max, theta, g, ax, length, pieces):
     """Slide along the flat of piece ball.m (accelerating at ax) to one of its ends."""
     m, x, vx, vz, psi, om = ball.m, ball.x, ball.vx, ball.vz, ball.psi, ball.om
     mode = ball.mode
-    z = prof.cz[m]
+    p = pieces[m]
+    z = p.cz
     if vx == 0.0 and ax == 0.0:
         # at rest on a level flat
         return Ball(mode, m, x, z, vx, vz, psi, om), t, 0.0, -1, TRAPPED, ERR_NONE
-    tr = _time_to(x, vx, ax, prof.xb[m], 1) if vx >= 0.0 else INF
+    tr = _time_to(x, vx, ax, p.xb, 1) if vx >= 0.0 else INF
     tl = INF
     if vx < 0.0:
-        tl = _time_to(x, vx, ax, prof.xa[m], -1)
+        tl = _time_to(x, vx, ax, p.xa, -1)
         if tl == INF:
             # turns back: reaches the right end after the turn
             ts = -vx / ax if ax > 0.0 else INF
             xs = x - vx * vx / (2.0 * ax) if ax > 0.0 else x
-            tr = ts + _time_to(xs, 0.0, ax, prof.xb[m], 1)
+            tr = ts + _time_to(xs, 0.0, ax, p.xb, 1)
     if tl < tr:
         dt = tl
         side = -1
@@ -190,22 +193,23 @@ def _slide_step(ball, t, t_max, prof, theta, g, ax, length):
     if dt == INF or t + dt > t_max:
         return Ball(mode, m, x, z, vx, vz, psi, om), t, dt, -1, TIMEOUT, ERR_T_MAX
     t += dt
-    x = prof.xa[m] if side < 0 else prof.xb[m]
+    x = p.xa if side < 0 else p.xb
     vx = vx + ax * dt
     mn = m + side
-    if mn < 0 or mn >= prof.kind.size:
+    if mn < 0 or mn >= pieces.size:
         return Ball(mode, m, x, z, vx, vz, psi, om), t, dt, -1, ERROR, ERR_MISSED
-    if prof.beyond[mn] and side > 0:
+    q = pieces[mn]
+    if q.beyond and side > 0:
         return Ball(mode, m, length, z, vx, vz, psi, om), t, dt, -1, ESCAPED, ERR_NONE
-    sm = prof.smooth[m] if side > 0 else prof.smooth[mn]
+    sm = p.smooth if side > 0 else q.smooth
     collided = -1
     if sm:
-        if prof.kind[mn] == 0:
+        if q.kind == ARC_PIECE:
             mode = ARC
-            rr = prof.rho[mn]
-            psi = 0.0 if prof.grain[mn] == GRAIN_SHEET else math.asin(min(1.0, max(-1.0, (x - prof.cx[mn]) / rr)))
+            rr = q.rho
+            psi = 0.0 if q.grain == GRAIN_SHEET else math.asin(min(1.0, max(-1.0, (x - q.cx) / rr)))
             om = vx / (rr * math.cos(psi))
-            z = prof.cz[mn] + rr * math.cos(psi)
+            z = q.cz + rr * math.cos(psi)
             # does the normal force hold on the new arc?
             q2 = rr * rr * om * om - g * rr * math.cos(psi + theta)
             if q2 > 0.0:
@@ -216,21 +220,21 @@ def _slide_step(ball, t, t_max, prof, theta, g, ax, length):
 
 
 @njit(cache=True, inline="always")
-def _collide(ball, q, prof, e_n, mu, v_contact, g, theta, ax, az):
-    """The impulse at a collision with piece q: (ball after it, energy dissipated per unit mass, arcs begun)."""
+def _collide(ball, p, e_n, mu, v_contact, g, theta, ax, az):
+    """The impulse at a collision with the piece p (a PIECE record): (ball after it, energy dissipated per unit mass, arcs begun)."""
     x, z, vx, vz, psi, om = ball.x, ball.z, ball.vx, ball.vz, ball.psi, ball.om
-    if prof.kind[q] == 1:
+    if p.kind == FLAT_PIECE:
         nx_ = 0.0
         nz_ = 1.0
-        z = prof.cz[q]
+        z = p.cz
     else:
-        dxq = x - prof.cx[q]
-        dzq = z - prof.cz[q]
+        dxq = x - p.cx
+        dzq = z - p.cz
         dq = math.sqrt(dxq * dxq + dzq * dzq)
         nx_ = dxq / dq
         nz_ = dzq / dq
-        x = prof.cx[q] + prof.rho[q] * nx_
-        z = prof.cz[q] + prof.rho[q] * nz_
+        x = p.cx + p.rho * nx_
+        z = p.cz + p.rho * nz_
     tx_ = nz_
     tz_ = -nx_
     vn = min(vx * nx_ + vz * nz_, 0.0)
@@ -247,12 +251,12 @@ def _collide(ball, q, prof, e_n, mu, v_contact, g, theta, ax, az):
     n_arc = 0
     if un > 0.0:
         mode = FLIGHT
-    elif prof.kind[q] == 1:
+    elif p.kind == FLAT_PIECE:
         mode = SLIDE
         vx = vt
         vz = 0.0
     else:
-        rr = prof.rho[q]
+        rr = p.rho
         psi = math.atan2(nx_, nz_)
         om = vt / rr
         q2 = vt * vt - g * rr * math.cos(psi + theta)

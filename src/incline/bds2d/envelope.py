@@ -1,6 +1,7 @@
 """The profile the moving disk's centre runs on: pieces (arcs and flats) and the basins between tops.
 
-Public: Profile, GRAIN_BASE, GRAIN_SHEET; _build_profile (numba) makes a Profile.
+Public: Profile, PIECE, BASIN, ARC_PIECE, FLAT_PIECE, GRAIN_BASE, GRAIN_SHEET;
+_build_profile (numba) makes a Profile.
 The centre is confined above the upper envelope of the circles of radius R + r_k around the grains'
 centres, of the launch sheet (a flat at h_s + R for x <= 0 joined smoothly to a quarter circle of radius
 R around the sheet's edge (0, h_s)), and of the base (z = R, exposed only in wide gaps). Every kink of
@@ -16,15 +17,23 @@ from numba import njit
 GRAIN_BASE, GRAIN_SHEET = -1, -2   # Profile.grain of a piece on the base or the sheet
 INF = np.inf
 
-# Per piece m: kind (0 arc, 1 flat), grain (index, GRAIN_BASE or GRAIN_SHEET), the arc's centre (cx, cz)
-# and radius rho (a flat's height is cz), its x range [xa, xb] and angles [psia, psib] from the vertical,
-# its highest z (zmax), beyond (past the line's end), smooth (joins piece m + 1 without a kink),
-# basin_of (the basin of its points left of its top), top_x (x of its top, NaN if none).
-# Per basin j (numbered from 0 at the sheet): the heights g H of its left and right rims (b_rimL,
-# b_rimR), its valley corner (b_vx, b_vz), and the x of its right top (b_topR).
-# valid_x: the profile is final for x below it (grains added later cannot change it).
-Profile = namedtuple("Profile", "kind grain cx cz rho xa xb psia psib zmax beyond smooth basin_of top_x "
-                                "b_rimL b_rimR b_vx b_vz b_topR valid_x")
+# One piece of the profile: kind (ARC_PIECE or FLAT_PIECE), grain (its index, GRAIN_BASE or GRAIN_SHEET),
+# the arc's centre (cx, cz) and radius rho (a flat's height is cz), its x range [xa, xb] and angles
+# [psia, psib] of the arc's radius from the vertical, its highest z (zmax), beyond (past the line's end),
+# smooth (joins the next piece without a kink), basin (the basin of its points left of its top) and
+# top_x (the x of its top, NaN if none).
+PIECE = np.dtype([("kind", np.int64), ("grain", np.int64), ("cx", np.float64), ("cz", np.float64),
+                  ("rho", np.float64), ("xa", np.float64), ("xb", np.float64), ("psia", np.float64),
+                  ("psib", np.float64), ("zmax", np.float64), ("top_x", np.float64), ("basin", np.int64),
+                  ("beyond", np.bool_), ("smooth", np.bool_)], align=True)
+ARC_PIECE, FLAT_PIECE = 0, 1
+# One basin, the stretch between two tops (numbered from 0 at the sheet): the heights H of its left and
+# right rims, its valley corner (valley_x, valley_z), and the x of its right top.
+BASIN = np.dtype([("rim_left", np.float64), ("rim_right", np.float64), ("valley_x", np.float64),
+                  ("valley_z", np.float64), ("right_top_x", np.float64)], align=True)
+# pieces (PIECE array), basins (BASIN array); valid_x: the profile is final for x below it (grains
+# added later cannot change it).
+Profile = namedtuple("Profile", "pieces basins valid_x")
 
 
 @njit(cache=True)
@@ -273,5 +282,29 @@ def _build_profile(gx, gr, n, R, hs, length, theta, complete, r_min, r_max):
     else:
         # a later grain's cap starts at or after this x, and can change the profile only beyond it
         valid_x = gx[n - 1] + gr[n - 1] + r_min - 2.0 * math.sqrt(R * r_max)
-    return Profile(kind, grain, cx, cz, rho, xa, xb, psia, psib, zmax, beyond, smooth, basin_of, top_x,
-                   b_rimL, b_rimR, b_vx, b_vz, b_topR, valid_x)
+    pieces = np.empty(np_, dtype=PIECE)
+    for m in range(np_):
+        p = pieces[m]
+        p.kind = kind[m]
+        p.grain = grain[m]
+        p.cx = cx[m]
+        p.cz = cz[m]
+        p.rho = rho[m]
+        p.xa = xa[m]
+        p.xb = xb[m]
+        p.psia = psia[m]
+        p.psib = psib[m]
+        p.zmax = zmax[m]
+        p.top_x = top_x[m]
+        p.basin = basin_of[m]
+        p.beyond = beyond[m]
+        p.smooth = smooth[m]
+    basins = np.empty(nb, dtype=BASIN)
+    for j in range(nb):
+        b = basins[j]
+        b.rim_left = b_rimL[j]
+        b.rim_right = b_rimR[j]
+        b.valley_x = b_vx[j]
+        b.valley_z = b_vz[j]
+        b.right_top_x = b_topR[j]
+    return Profile(pieces, basins, valid_x)

@@ -11,6 +11,8 @@ import math
 import numpy as np
 from numba import njit
 
+from .envelope import FLAT_PIECE
+
 HIT, ESCAPE, TLIMIT, MISSED, NEED_MORE = 0, 1, 2, 3, 4
 INF = np.inf
 
@@ -155,11 +157,11 @@ def _time_to(ox, ov, ax, X, direction):
 
 
 @njit(cache=True)
-def _piece_root(m, lo, hi, px, pz, vx, vz, ax, az, kind, cx, cz, rho, g, gc):
-    """First time in [lo, hi] at which the centre meets piece m's element; -1 if none."""
-    if kind[m] == 1:
-        c0 = pz - cz[m]
-        touching = lo == 0.0 and abs(c0) <= 1e-12 * cz[m]
+def _piece_root(lo, hi, px, pz, vx, vz, ax, az, kind, cx, cz, rho, g, gc):
+    """First time in [lo, hi] at which the centre meets a piece (kind, centre or height, radius); -1 if none."""
+    if kind == FLAT_PIECE:
+        c0 = pz - cz
+        touching = lo == 0.0 and abs(c0) <= 1e-12 * cz
         if touching:
             if vz <= 0.0:
                 return 0.0
@@ -175,9 +177,9 @@ def _piece_root(m, lo, hi, px, pz, vx, vz, ax, az, kind, cx, cz, rho, g, gc):
             return -1.0
         r = (vz + math.sqrt(vz * vz + 2.0 * gc * c0)) / gc
         return r if r <= hi else -1.0
-    dx = px - cx[m]
-    dz = pz - cz[m]
-    rr = rho[m]
+    dx = px - cx
+    dz = pz - cz
+    rr = rho
     c4 = 0.25 * g * g
     c3 = ax * vx + az * vz
     v2 = vx * vx + vz * vz
@@ -204,11 +206,10 @@ def _piece_root(m, lo, hi, px, pz, vx, vz, ax, az, kind, cx, cz, rho, g, gc):
     return _first_root(c0, c1, c2, c3, c4, lo, hi)
 
 
-@njit(cache=True, inline="always")
-def _next_contact(px, pz, vx, vz, m0, t_lim, ax, az, g, gc, R, prof):
+@njit(cache=True)
+def _next_contact(px, pz, vx, vz, m0, t_lim, ax, az, g, gc, R, pieces, valid_x):
     """Next event of a free flight from (px, pz, vx, vz) on piece m0: (outcome, dt, piece)."""
-    xa, xb, zmax, beyond, valid_x = prof.xa, prof.xb, prof.zmax, prof.beyond, prof.valid_x
-    npc = xa.size
+    npc = pieces.size
     # the time the centre would sink below the base: a collision must come before it
     t_floor = INF
     if gc > 0.0:
@@ -235,29 +236,30 @@ def _next_contact(px, pz, vx, vz, m0, t_lim, ax, az, g, gc, R, prof):
             break
         # the piece holding the phase's start, leaning in its direction
         if direction > 0:
-            while m + 1 < npc and ox >= xb[m]:
+            while m + 1 < npc and ox >= pieces[m].xb:
                 m += 1
-            while m > 0 and ox < xa[m]:
+            while m > 0 and ox < pieces[m].xa:
                 m -= 1
         else:
-            while m > 0 and ox <= xa[m]:
+            while m > 0 and ox <= pieces[m].xa:
                 m -= 1
-            while m + 1 < npc and ox > xb[m]:
+            while m + 1 < npc and ox > pieces[m].xb:
                 m += 1
         first = True
         while True:
-            if direction > 0 and xb[m] > valid_x:
+            p = pieces[m]
+            if direction > 0 and p.xb > valid_x:
                 return NEED_MORE, 0.0, m
             if direction > 0:
-                ta = t0 if first else t0 + _time_to(ox, ov, ax, xa[m], 1)
-                tb = t0 + _time_to(ox, ov, ax, xb[m], 1)
-                if beyond[m]:
+                ta = t0 if first else t0 + _time_to(ox, ov, ax, p.xa, 1)
+                tb = t0 + _time_to(ox, ov, ax, p.xb, 1)
+                if p.beyond:
                     if ta <= t_lim:
                         return ESCAPE, ta, m
                     return TLIMIT, t_lim, m
             else:
-                ta = t0 if first else t0 + _time_to(ox, ov, ax, xb[m], -1)
-                tb = t0 + _time_to(ox, ov, ax, xa[m], -1)
+                ta = t0 if first else t0 + _time_to(ox, ov, ax, p.xb, -1)
+                tb = t0 + _time_to(ox, ov, ax, p.xa, -1)
             first = False
             if tb > t1:
                 tb = t1
@@ -265,9 +267,8 @@ def _next_contact(px, pz, vx, vz, m0, t_lim, ax, az, g, gc, R, prof):
             if hi >= ta:
                 za = pz + ta * (vz + 0.5 * az * ta)
                 zb = pz + hi * (vz + 0.5 * az * hi)
-                if min(za, zb) <= zmax[m]:
-                    r = _piece_root(m, ta, hi, px, pz, vx, vz, ax, az, prof.kind, prof.cx, prof.cz,
-                                        prof.rho, g, gc)
+                if min(za, zb) <= p.zmax:
+                    r = _piece_root(ta, hi, px, pz, vx, vz, ax, az, p.kind, p.cx, p.cz, p.rho, g, gc)
                     if r >= 0.0:
                         return HIT, r, m
             if tb >= t_floor:

@@ -61,18 +61,18 @@ def _extend(gx, gr, n_all, state, x_end, x_need, x_total, offset, model):
 
 
 @njit(cache=True, inline="always")
-def _stop_test(ball, prof, g, ct, st):
-    """Is the disk trapped? (trapped, basin j, its energy E per unit mass).
+def _stop_test(ball, piece, basins, g, ct, st):
+    """Is the disk, on piece `piece`, trapped? (trapped, its basin j, its energy E per unit mass).
 
     Energy only leaves at collisions, so a disk whose energy (kinetic plus g × height) is below both
     rims of its basin can never leave it, and the basin's valley is the only rest point inside.
     """
-    m, x = ball.m, ball.x
-    j = prof.basin_of[m]
-    if not math.isnan(prof.top_x[m]) and x >= prof.top_x[m]:
+    x = ball.x
+    j = piece.basin
+    if not math.isnan(piece.top_x) and x >= piece.top_x:
         j += 1
     E = 0.5 * (ball.vx * ball.vx + ball.vz * ball.vz) + g * (ball.z * ct - x * st)
-    rim = min(prof.b_rimL[j], prof.b_rimR[j])
+    rim = min(basins[j].rim_left, basins[j].rim_right)
     return E < g * rim, j, E
 
 
@@ -120,13 +120,14 @@ def _simulate(seed, offset, fixed_x, fixed_r, model, start, out, rec):
         gr = np.empty(256)
         gx, gr, n_all, state, x_end, complete, prof = _extend(
             gx, gr, 0, np.uint64(seed), 0.0, offset + 0.005 + margin, x_total, offset, model)
+    pieces, basins, valid_x = prof
 
     # launch: sliding on the sheet at V_i, arriving at its edge (or at a grain poking above it)
-    ball = Ball(SLIDE, 0, min(0.0, prof.xb[0]), model.hs + R, model.V_i, 0.0, 0.0, 0.0)
+    ball = Ball(SLIDE, 0, min(0.0, pieces[0].xb), model.hs + R, model.V_i, 0.0, 0.0, 0.0)
     if start.size == 4:
         # a given free state (tests): x, z, vx, vz
         m = 0
-        while m + 1 < prof.xa.size and start[0] >= prof.xb[m]:
+        while m + 1 < pieces.size and start[0] >= pieces[m].xb:
             m += 1
         ball = Ball(FLIGHT, m, start[0], start[1], start[2], start[3], 0.0, 0.0)
     H0 = ball.z * ct - ball.x * st
@@ -148,17 +149,18 @@ def _simulate(seed, offset, fixed_x, fixed_r, model, start, out, rec):
             status = TIMEOUT
             err = ERR_MAX_EVENTS
             break
-        if (max(ball.x, x_req) + margin > prof.valid_x) and not complete:
+        if (max(ball.x, x_req) + margin > valid_x) and not complete:
             x_need = offset + max(2.0 * (x_end - offset), max(ball.x, x_req) + 4.0 * margin)
             gx, gr, n_all, state, x_end, complete, prof = _extend(gx, gr, n_all, state, x_end, x_need, x_total,
                                                                   offset, model)
+            pieces, basins, valid_x = prof
             nev -= 1
             continue
         if ball.mode == FLIGHT:
             outcome, dt, mh = _next_contact(ball.x, ball.z, ball.vx, ball.vz, ball.m, t_max - t, ax, az, g, gc,
-                                            R, prof)
+                                            R, pieces, valid_x)
             if outcome == NEED_MORE:
-                x_req = prof.xb[mh] + margin
+                x_req = pieces[mh].xb + margin
                 nev -= 1
                 continue
             x = ball.x + dt * (ball.vx + 0.5 * ax * dt)
@@ -177,9 +179,9 @@ def _simulate(seed, offset, fixed_x, fixed_r, model, start, out, rec):
                 status = ERROR
                 err = ERR_MISSED
         elif ball.mode == ARC:
-            ball, t, dt, collided, status, err = _arc_step(ball, t, t_max, prof, theta, g, length)
+            ball, t, dt, collided, status, err = _arc_step(ball, t, t_max, theta, g, length, pieces)
         else:
-            ball, t, dt, collided, status, err = _slide_step(ball, t, t_max, prof, theta, g, ax, length)
+            ball, t, dt, collided, status, err = _slide_step(ball, t, t_max, theta, g, ax, length, pieces)
         if status >= 0:
             break
         n_zero = n_zero + 1 if dt == 0.0 else 0
@@ -190,18 +192,18 @@ def _simulate(seed, offset, fixed_x, fixed_r, model, start, out, rec):
             n_zero = 0
         if collided >= 0:
             n_coll += 1
-            ball, lost, arcs = _collide(ball, collided, prof, model.e_n, model.mu, model.v_contact, g, theta,
+            ball, lost, arcs = _collide(ball, pieces[collided], model.e_n, model.mu, model.v_contact, g, theta,
                                         ax, az)
             diss += lost
             n_arc += arcs
-            nrec = _record(rec, nrec, t, ball, ball.mode, prof.grain[collided], True)
-            trapped, j, E = _stop_test(ball, prof, g, ct, st)
-            if trapped and prof.b_topR[j] + margin > prof.valid_x and not complete:
-                x_req = prof.b_topR[j]   # a grain still to come could lower the basin's right rim
-            elif trapped and not math.isnan(prof.b_vx[j]):
-                Hv = prof.b_vz[j] * ct - prof.b_vx[j] * st
+            nrec = _record(rec, nrec, t, ball, ball.mode, pieces[collided].grain, True)
+            trapped, j, E = _stop_test(ball, pieces[ball.m], basins, g, ct, st)
+            if trapped and basins[j].right_top_x + margin > valid_x and not complete:
+                x_req = basins[j].right_top_x   # a grain still to come could lower the basin's right rim
+            elif trapped and not math.isnan(basins[j].valley_x):
+                Hv = basins[j].valley_z * ct - basins[j].valley_x * st
                 diss += E - g * Hv
-                ball = Ball(ball.mode, ball.m, prof.b_vx[j], prof.b_vz[j], 0.0, 0.0, ball.psi, ball.om)
+                ball = Ball(ball.mode, ball.m, basins[j].valley_x, basins[j].valley_z, 0.0, 0.0, ball.psi, ball.om)
                 status = TRAPPED
                 break
         else:
