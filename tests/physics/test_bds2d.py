@@ -7,7 +7,7 @@ import pytest
 from scipy.integrate import quad, solve_ivp
 
 from incline import bds2d, records
-from incline import _bds2d_kernels as K
+from incline.bds2d import contact, flight
 
 G = 9.81
 R = 1.0e-3          # D = 2 mm
@@ -102,8 +102,8 @@ def test_arc_time_closed_form(c):
     else:
         phi0, phi1 = -0.4, 0.5
         exact, _ = quad(lambda f: 1 / math.sqrt(w2(f)), phi0, phi1, epsabs=0, epsrel=1e-13, limit=200)
-    assert K._arc_time(phi0, phi1, C, B) == pytest.approx(exact, rel=1e-10)
-    assert K._arc_time(phi1, phi0, C, B) == pytest.approx(exact, rel=1e-10)
+    assert contact._arc_time(phi0, phi1, C, B) == pytest.approx(exact, rel=1e-10)
+    assert contact._arc_time(phi1, phi0, C, B) == pytest.approx(exact, rel=1e-10)
 
 
 def test_first_root_never_misses_a_graze():
@@ -124,7 +124,7 @@ def test_first_root_never_misses_a_graze():
         t = np.linspace(0, 1, 200_001)
         v = np.polynomial.polynomial.polyval(t, P)
         first = t[np.argmax(v <= 0)] if (v <= 0).any() else -1.0
-        got = K._first_root(*P, 0.0, 1.0)
+        got = flight._first_root(*P, 0.0, 1.0)
         if first < 0:
             assert got == -1.0
         else:
