@@ -32,8 +32,14 @@ wildcard_constraints:
 
 
 def sources(*names):
-    """src/ modules a rule depends on, so that editing one reruns exactly the jobs that use it."""
-    return [f"{SRC}/{name}.py" for name in names]
+    """src/ modules a rule depends on, so that editing one reruns exactly the jobs that use it.
+
+    A name that is a package (e.g. bds2d) stands for every module in it."""
+    paths = []
+    for name in names:
+        package = Path(SRC, name)
+        paths += sorted(str(p) for p in package.glob("*.py")) if package.is_dir() else [f"{SRC}/{name}.py"]
+    return paths
 
 
 def engine_sources(engine):
