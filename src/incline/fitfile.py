@@ -46,10 +46,10 @@ def table1_to_files(fit_path, paper_path, out_paths):
         write_text(out_paths[kind], texts[kind])
 
 
-def scorecard_to_files(fit_paths, trace_paths, paper_path, md_path, json_path):
+def scorecard_to_files(fit_paths, trace_paths, paper_path, md_path, json_path, setup=None):
     paper = yaml.safe_load(Path(paper_path).read_text())
     fits = {fig: xr.load_dataset(path) for fig, path in fit_paths.items()}
     traces = [xr.load_dataset(path) for path in trace_paths]
-    markdown, record = scorecard.build(fits, traces, paper)
+    markdown, record = scorecard.build(fits, traces, paper, setup)
     write_text(md_path, markdown)
     write_text(json_path, json.dumps(record, indent=2, sort_keys=True, default=float) + "\n")

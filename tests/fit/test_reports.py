@@ -122,3 +122,56 @@ def test_scorecard_traces():
     rows = {r["id"]: r for r in scorecard.build({}, spread, PAPER)[1]["rows"]}
     assert rows["traces.threshold_independent_of_Vi"]["status"] == "fail"
     assert rows["traces.onset_later_for_faster"]["status"] == "fail"
+
+
+def test_scorecard_roles_counted_apart():
+    """The calibration targets are marked and counted apart from validation rows; a failing validation row
+    stays (here Table I at 1.5×: every K fails, the K(10.3 mm) target among them)."""
+    md, rec = scorecard.build({"fig08": table1_fit(1.5)}, [], PAPER)
+    rows = {r["id"]: r for r in rec["rows"]}
+    assert {rid for rid, r in rows.items() if r["role"] == "calibration"} == scorecard.CALIBRATION_TARGETS
+    assert rows["table1.K.D10.3"]["role"] == "calibration" and rows["table1.K.D2"]["role"] == "validation"
+    assert all(r["role"] == "setup" for r in rec["rows"] if r["figure"] == "setup")
+    assert rec["summary"]["calibration"]["fail"] == 2          # K(10.3 mm) and the same K in cm/s²
+    failing = [r["id"] for r in rec["rows"] if r["role"] == "validation" and r["status"] == "fail"]
+    assert rec["summary"]["validation"]["fail"] == len(failing)
+    assert {f"table1.{p}.D{r['D_mm']:g}" for r in ROWS for p in ("K", "V_l")} - {"table1.K.D10.3"} <= set(failing)
+    for title in ("## Calibration targets", "## Validation", "## Setup"):
+        assert title in md
+    assert "- **calibration**: 0 of 2 measured rows pass" in md
+
+
+def bracket_fit(trapped_2, trapped_275, n=40):
+    """A fit at D = 10.3 mm holding trapped counts at 2° and 2.75°."""
+    ds = xr.Dataset(coords={"D": [10.3e-3], "theta": [2.0, 2.75], "Xi": [0.002]})
+    ds["n"] = (("D", "theta", "Xi"), np.full((1, 2, 1), n))
+    ds["n_trapped"] = (("D", "theta", "Xi"), np.array([[[trapped_2], [trapped_275]]]))
+    return ds
+
+
+def test_scorecard_theta_AB_bracket():
+    """θ_AB(10.3 mm) as the calibration states it: ≥ 95% trapped at 2°, ≤ 5% trapped at 2.75°."""
+    for n2, n275, want in ((40, 0, ("pass", "pass")), (30, 10, ("fail", "fail"))):
+        rows = {r["id"]: r for r in scorecard.build({"fig04": bracket_fit(n2, n275)}, [], PAPER)[1]["rows"]}
+        assert rows["fig04.trapped.D10.3.theta2"]["ours"] == pytest.approx(n2 / 40)
+        assert (rows["fig04.trapped.D10.3.theta2"]["status"], rows["fig04.moving.D10.3.theta2.75"]["status"]) == want
+
+
+def test_setup_rows_read_the_config():
+    """Setup rows say where the config departs from the paper, from the beds and engines themselves."""
+    from incline.scorecard.setup import config_slice
+
+    config = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
+    bed = config["campaigns"][config["figures"]["fig01"]["campaign"]]["bed"]
+    config["beds"][bed].update(r_min_mm=0.125, r_max_mm=0.325)
+    rows = {r["id"]: r for r in scorecard.build({}, [], PAPER, config_slice(config))[1]["rows"]}
+    assert rows["setup.grain_radius_mm"]["status"] == "departs"
+    assert rows["setup.grain_radius_mm"]["ours"] == f"{bed}: 0.125–0.325"
+    assert f"setup.rolling_resistance.{bed}" not in rows
+    config["beds"][bed].update(r_min_mm=0.20, r_max_mm=0.25, contact={"mu_roll": 0.1, "roll_lever": "reduced"})
+    rows = {r["id"]: r for r in scorecard.build({}, [], PAPER, config_slice(config))[1]["rows"]}
+    assert rows["setup.grain_radius_mm"]["status"] == "matches"
+    assert rows[f"setup.rolling_resistance.{bed}"]["status"] == "departs"
+    assert "mu_roll: 0.1, roll_lever: reduced" in rows[f"setup.rolling_resistance.{bed}"]["ours"]
+    assert rows[f"setup.contact.{bed}"]["status"] == "departs"
+    assert all(r["status"] in ("matches", "departs") for r in rows.values() if r["role"] == "setup")

@@ -1,4 +1,6 @@
 # Fits per campaign, Table I and the scorecard against the paper's quoted values.
+from incline.scorecard.setup import config_slice as scorecard_setup
+
 FIT_CODE = sorted(str(p) for p in Path(SRC, "fit").glob("*.py")) + sources("fitfile", "provenance")
 PAPER_VALUES = "config/paper_values.yaml"
 
@@ -58,12 +60,13 @@ rule scorecard:
         fits=sorted(set(scored_fits().values())),
         traces=[p for name in config["traces"] for p in trace_paths(name)],
         paper=PAPER_VALUES,
-        code=sources("scorecard", "fitfile"),
+        code=sources("scorecard", "fitfile", "launch"),
     output:
         md=report("results/scorecard.md", caption="../report/scorecard.rst", category="Scorecard"),
         json="results/scorecard.json",
     params:
         fits=scored_fits(),
+        setup=plain(scorecard_setup(config)),
     log:
         "logs/scorecard.log",
     benchmark:
