@@ -87,12 +87,12 @@ traces:
     sample_dt_s: 0.001
 fit: {L0_mm: auto, n_boot: 1000, seed: 7}
 figures:
-  fig01: {campaign: histograms, bins: 30}
+  fig01: {campaign: histograms}
   fig02: {campaign: alpha_sweep}
   fig03: {campaign: stochastic}
   fig04: {campaign: median_sweep}
   fig05: {campaign: two_speeds}
-  fig06: {campaign: runup_distributions, bins: 20}
+  fig06: {campaign: runup_distributions}
   fig07: {campaign: runup_means}
   fig08: {campaign: speed_means}
   fig09: {campaign: md_energy}

@@ -21,6 +21,16 @@ def test_model_is_continuous_at_V_l():
     assert hi == pytest.approx(lo, abs=1e-7)
 
 
+def test_model_is_zero_at_and_below_V_min():
+    """A ball launched at or below V_min is trapped at once: L̃ = 0 there (exactly), never negative, and the
+    viscous line (V − V_min)/a above it; the linear part's intercept j makes L̃ = V²/2K + j above V_l."""
+    V_low = np.array([0.0, 0.01, TRUTH["V_min"]])
+    np.testing.assert_array_equal(fit.model_L(V_low, **TRUTH), 0.0)
+    assert fit.model_L(0.1, **TRUTH) == pytest.approx((0.1 - TRUTH["V_min"]) / TRUTH["a"], rel=1e-12)
+    j = fit.linear_intercept(**TRUTH)
+    assert fit.model_L(0.5, **TRUTH) == pytest.approx(0.5**2 / (2 * TRUTH["K"]) + j, rel=1e-12)
+
+
 def test_parameters_recovered_within_5_percent():
     """From 24 speeds with 0.5% noise, the paper's procedure recovers all four parameters within 5%."""
     L, se = draw(1)

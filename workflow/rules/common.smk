@@ -44,7 +44,7 @@ def sources(*names):
 
 def engine_sources(engine):
     private = sorted(str(p) for p in Path(SRC).glob(f"_{engine}_*.py"))
-    return sources(engine, "engines", "batches", "records", "seeds", "launch", "provenance") + private
+    return sources(engine, "engines", "batches", "records", "seeds", "launch", "constants", "provenance") + private
 
 
 def plain(value):

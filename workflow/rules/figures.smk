@@ -7,7 +7,7 @@ FIGURE_SHARED = sorted(str(p) for p in FIGURE_DIR.iterdir()
 
 
 def figure_code(module):
-    return [str(FIGURE_DIR / f"{module}.py")] + FIGURE_SHARED + sources("figurefile")
+    return [str(FIGURE_DIR / f"{module}.py")] + FIGURE_SHARED + sources("figurefile", "fit", "launch", "constants", "records")
 
 
 def figure_files(stem):

@@ -1,19 +1,19 @@
-"""Shared pieces of the figure modules: the styled Figure factory, units, selections, fit curves.
+"""Shared pieces of the figure modules: the styled Figure factory, units, selections, markers.
+
+The model curves come from incline.fit and the launch from incline.launch, never from here.
 
 Data are SI (angles in degrees); these helpers turn them into the paper's units for the axes.
 """
 import functools
-import math
 
 import numpy as np
 from matplotlib.figure import Figure
 
 from incline.figures import style
-from incline.launch import G
+from incline.records import TRAPPED
 
 MM = 1e3          # m -> mm
 CM = 1e2          # m -> cm, m/s -> cm/s, m-1 -> cm-1 (divide)
-STEEL_DENSITY = 7850.0
 
 # The paper's symbols per ball diameter (Figs. 7, 8; Fig. 4 has its own): D (mm) -> (marker, filled).
 FIG4_MARKERS = {10.3: ("D", False), 3.0: ("o", False), 1.6: (">", False)}
@@ -21,8 +21,6 @@ PAPER_MARKERS = {10.3: ("^", False), 7.1: ("o", False), 6.3: (">", False), 4.7: 
                  3.0: ("<", False), 2.0: ("D", False), 1.6: (">", False)}
 LINESTYLES = ["-", "--", "-.", ":"]
 PANEL_LETTERS = "abcdefghijklmnopqrstuvwxyz"
-# The paper writes alpha in cm-1, so its exp(-a D^3 sin^2 theta) is in cm-1 (an implicit prefactor).
-ALPHA_EXP_PREFACTOR = 100.0   # m-1
 
 # Paper symbols in axis labels and legends (mathtext, drawn with the style's DejaVu fonts)
 XI, VI, LSTAR, LMEAN = "$X_i$", "$V_i$", "$L^*$", r"$\tilde{L}$"
@@ -157,34 +155,6 @@ def mark_theta_T(ax, fit, color, row=0, **sel):
     return handle, theta_T
 
 
-def alpha_linear(theta_deg, b, a_prime):
-    """The low-angle branch alpha = b - a' sin(theta), m-1."""
-    return b - a_prime * np.sin(np.radians(theta_deg))
-
-
-def alpha_exponential(theta_deg, a, D, prefactor=ALPHA_EXP_PREFACTOR):
-    """The high-angle branch alpha = exp(-a D^3 sin^2 theta), in cm-1 as the paper writes it; m-1."""
-    return prefactor * np.exp(-a * D**3 * np.sin(np.radians(theta_deg)) ** 2)
-
-
-def model_mean_distance(V, K, V_l, a, V_min):
-    """The phenomenological L~(V): constant deceleration K above V_l, viscous a below, trapped at V_min."""
-    V = np.asarray(V, dtype=float)
-    viscous = (np.minimum(V, V_l) - V_min) / a
-    constant = np.where(V > V_l, (V**2 - V_l**2) / (2 * K), 0.0)
-    return np.where(V >= V_min, viscous + constant, np.nan)
-
-
-def intercept_of_linear_part(K, V_l, a, V_min):
-    """j of L~ = V^2/2K + j above V_l (Eq. j of the paper)."""
-    return -V_l**2 / (2 * K) + (V_l - V_min) / a
-
-
-def launch_speed(Xi, theta_deg):
-    """V_i after rolling a run-up Xi down the smooth sheet (V^2 = 10/7 g X_i sin theta)."""
-    return np.sqrt(10.0 / 7.0 * G * np.asarray(Xi, dtype=float) * math.sin(math.radians(theta_deg)))
-
-
 def finite(*arrays):
     mask = np.ones(np.shape(arrays[0]), dtype=bool)
     for a in arrays:
@@ -206,6 +176,6 @@ def trapped_distances(cube, **sel):
     point = cube.sel(sel)
     L = values(point["stop_distance"])
     status = values(point["status"])
-    trapped = L[(status == 0) & np.isfinite(L)]
+    trapped = L[(status == TRAPPED) & np.isfinite(L)]
     real = np.isfinite(status)
-    return trapped, int(np.sum(real & (status != 0)))
+    return trapped, int(np.sum(real & (status != TRAPPED)))

@@ -7,9 +7,9 @@ the title names the engine.
 """
 import numpy as np
 
-from incline.figures._common import (CM, D_label, alpha_exponential, alpha_linear, engine_title, labelled,
-                                     mark_theta_T, marker_for_D, marker_kw, new_figure, pick, point_errorbars,
-                                     scalar, styled, values, XI)
+from incline.figures._common import (CM, XI, D_label, engine_title, labelled, mark_theta_T, marker_for_D, marker_kw,
+                                     new_figure, pick, point_errorbars, scalar, styled, values)
+from incline.fit import alpha_exponential, alpha_linear
 
 
 @styled

@@ -22,12 +22,12 @@ REGIME_CAMPAIGNS = ["alpha", "alpha_bds2d", "median", "two_speeds", "runup", "sp
 
 # figure id -> (kind, campaign or files, options), kind: "campaign", "traces", "fits" or "bed"
 CASES = {
-    "fig01": ("campaign", "histograms", {"bins": 30}),
+    "fig01": ("campaign", "histograms", {}),
     "fig02": ("campaign", "alpha", {}),
     "fig03": ("campaign", "alpha_bds2d", {}),
     "fig04": ("campaign", "median", {}),
     "fig05": ("campaign", "two_speeds", {}),
-    "fig06": ("campaign", "runup", {"bins": 30}),
+    "fig06": ("campaign", "runup", {}),
     "fig07": ("campaign", "runup", {}),
     "fig08": ("campaign", "speeds", {}),
     "fig09": ("campaign", "md_energy", {}),

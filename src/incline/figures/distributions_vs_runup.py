@@ -12,7 +12,7 @@ PAPER_RUNUPS = (0.005, 0.045, 0.105, 0.165)   # m, Fig. 6
 
 
 @styled
-def plot(cube, fit, bins=40, D=None, theta=None, Xi=PAPER_RUNUPS):
+def plot(cube, fit, bins=20, D=None, theta=None, Xi=PAPER_RUNUPS):
     """Histograms of L (cm) for the run-ups nearest to Xi (m), at one D and θ (default: largest D, first θ).
 
     Xi=None shows every run-up of the cube.

@@ -6,8 +6,9 @@ has K (solid over its range, dotted below); the top axis gives V_i.
 """
 import numpy as np
 
-from incline.figures._common import (CM, LMEAN, STEEL_DENSITY, VI, D_label, engine_title, marker_for_D, marker_kw,
-                                     new_figure, pick, point_errorbars, styled, values)
+from incline.constants import STEEL_DENSITY
+from incline.figures._common import (CM, LMEAN, VI, D_label, engine_title, marker_for_D, marker_kw, new_figure, pick,
+                                     point_errorbars, styled, values)
 from incline.figures.mean_vs_runup import linear_part
 from incline.launch import speed_from_runup
 
@@ -39,7 +40,7 @@ def plot(cube, fit, theta=None, density=None):
         part = linear_part(fit, D, theta, x_grid, V, L / CM, yerr[0] / CM)
         if part is not None:
             line, x_from, label = part
-            E_grid = rolling * np.array([speed_from_runup(x, theta) ** 2 for x in x_grid])
+            E_grid = rolling * speed_from_runup(x_grid, theta) ** 2
             solid = x_grid >= x_from
             ax.plot(E_grid[solid] * MICROJOULE, line[solid] * CM, color=color, label=label)
             ax.plot(E_grid[~solid] * MICROJOULE, line[~solid] * CM, color=color, ls=":")

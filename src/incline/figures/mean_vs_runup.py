@@ -6,10 +6,10 @@ lacks V_l, a or V_min, j is the SE-weighted mean of L̃ − V²/2K over the line
 """
 import numpy as np
 
-from incline.figures._common import (CM, LMEAN, XI, D_label, engine_title, intercept_of_linear_part,
-                                     launch_speed, marker_for_D, marker_kw, new_figure, pick,
+from incline.figures._common import (CM, LMEAN, XI, D_label, engine_title, marker_for_D, marker_kw, new_figure, pick,
                                      point_errorbars, scalar, styled, values)
-from incline.launch import runup_from_speed
+from incline.fit import linear_intercept
+from incline.launch import runup_from_speed, speed_from_runup
 
 
 def linear_part(fit, D, theta, x_grid, V_points, L_points, L_err):
@@ -21,8 +21,7 @@ def linear_part(fit, D, theta, x_grid, V_points, L_points, L_err):
     V_from = V_from if np.isfinite(V_from) else 0.0
     j = scalar(fit, "phenom_j", D=D)
     if not np.isfinite(j):
-        j = intercept_of_linear_part(K, scalar(fit, "V_l", D=D), scalar(fit, "a", D=D),
-                                     scalar(fit, "V_min", D=D))
+        j = linear_intercept(K, scalar(fit, "V_l", D=D), scalar(fit, "a", D=D), scalar(fit, "V_min", D=D))
     note = ""
     if not np.isfinite(j):
         use = np.isfinite(L_points) & (V_points >= V_from)
@@ -31,7 +30,7 @@ def linear_part(fit, D, theta, x_grid, V_points, L_points, L_err):
         weight = np.where(L_err[use] > 0, 1 / np.maximum(L_err[use], 1e-12) ** 2, 1.0)
         j = float(np.sum(weight * (L_points[use] - V_points[use] ** 2 / (2 * K))) / np.sum(weight))
         note = ", j from the points"
-    line = launch_speed(x_grid, theta) ** 2 / (2 * K) + j
+    line = speed_from_runup(x_grid, theta) ** 2 / (2 * K) + j
     return line, runup_from_speed(V_from, theta), f"$V^2/2K + j$, K = {K:.2g} m/s², j = {j * 100:.2g} cm{note}"
 
 
@@ -49,7 +48,7 @@ def plot(cube, fit, theta=None):
         L, yerr = point_errorbars(fit, "L_mean", CM, D=D, theta=theta)
         ax.errorbar(Xi * CM, L, yerr=yerr, ls="none", label=f"{LMEAN} ± SE, {D_label(D)}",
                     **marker_kw(marker, filled, color))
-        V = values(fit["V_i"].sel(D=D, theta=theta)) if "V_i" in fit else launch_speed(Xi, theta)
+        V = values(fit["V_i"].sel(D=D, theta=theta)) if "V_i" in fit else speed_from_runup(Xi, theta)
         part = linear_part(fit, D, theta, x_grid, V, L / CM, yerr[0] / CM)
         if part is None:
             continue

@@ -1,13 +1,14 @@
 """Fig. 8 (`curvas`): L̃ vs launch speed V_i for several D, with the phenomenological model curves.
 
-Each curve is L̃(V) = (V² − V_l²)/2K + (V_l − V_min)/a above V_l and (V − V_min)/a below, with the
-fitted K(D), V_l(D), a, V_min of the fit file (Table I); V_l is marked on each curve.
+Each curve is the model's L̃(V) (incline.fit.model_L): (V² − V_l²)/2K + (V_l − V_min)/a above V_l and
+(V − V_min)/a below, with the fitted K(D), V_l(D), a, V_min of the fit file (Table I), drawn from
+max(V_min, 0); V_l is marked on each curve.
 """
 import numpy as np
 
 from incline.figures._common import (CM, LMEAN, V_L, VI, D_label, engine_title, finite, marker_for_D, marker_kw,
-                                     model_mean_distance, new_figure, pick, point_errorbars, scalar,
-                                     styled, values)
+                                     new_figure, pick, point_errorbars, scalar, styled, values)
+from incline.fit import model_L
 
 
 @styled
@@ -29,8 +30,8 @@ def plot(cube, fit, theta=None):
         if not finite([K, V_l, a, V_min]).all() or K <= 0 or a <= 0 or not np.isfinite(V).any():
             continue
         grid = np.linspace(max(V_min, 0.0), float(np.nanmax(V)) * 1.05, 300)
-        ax.plot(grid * CM, model_mean_distance(grid, K, V_l, a, V_min) * CM, color=color, lw=1.0)
-        ax.plot([V_l * CM], [model_mean_distance(V_l, K, V_l, a, V_min) * CM], marker="|",
+        ax.plot(grid * CM, model_L(grid, K, V_l, a, V_min) * CM, color=color, lw=1.0)
+        ax.plot([V_l * CM], [model_L(V_l, K, V_l, a, V_min) * CM], marker="|",
                 color=color, markersize=10, ls="none")
     ax.plot([], [], color="0.3", lw=1.0, label=f"model: K above {V_L} (|), viscous a below")
     ax.set_xlabel(f"launch speed {VI} (cm/s)")

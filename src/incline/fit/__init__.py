@@ -1,12 +1,14 @@
 """Statistics of the stopping distances: censoring-aware α, L*, θ_T, the friction model, regimes.
 
 Public: exponential_tail, kaplan_meier_median, mean_trapped, transition_angle, L_star_divergence,
-phenomenological, model_L, classify_regime, fit_campaign (and their result dataclasses).
+alpha_linear, alpha_exponential, phenomenological, model_L, linear_intercept, classify_regime, fit_campaign
+(and their result dataclasses).
 SI units; angles in degrees. Degenerate inputs give NaN with a `reason`, never an exception.
 """
 from .tails import TailFit, auto_L0, exponential_tail
 from .survival import MedianFit, kaplan_meier, kaplan_meier_median, mean_trapped
-from .transition import DivergenceFit, TransitionFit, L_star_divergence, transition_angle
-from .phenomenological import PhenomFit, model_L, phenomenological
+from .transition import (DivergenceFit, TransitionFit, L_star_divergence, alpha_exponential, alpha_linear,
+                         transition_angle)
+from .phenomenological import PhenomFit, linear_intercept, model_L, phenomenological
 from .regimes import REGIME_A, REGIME_B, REGIME_C, REGIME_NONE, classify_regime
 from .campaign import DEFAULTS, fit_campaign

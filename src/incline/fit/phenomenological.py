@@ -1,9 +1,10 @@
 """The phenomenological friction model of paper Sec. IV.B, fitted to the mean stopping distance L̃(V).
 
-Public: PhenomFit, phenomenological, model_L.
+Public: PhenomFit, phenomenological, model_L, linear_intercept.
 Above V_l the friction is constant (deceleration K), between V_min and V_l it is viscous (a V):
   L̃ = (V² − V_l²)/2K + (V_l − V_min)/a   for V > V_l   (eq. Xb, linear in V²)
-  L̃ = (V − V_min)/a                      for V ≤ V_l   (eq. Xs, linear in V)
+  L̃ = (V − V_min)/a                      for V_min < V ≤ V_l   (eq. Xs, linear in V)
+  L̃ = 0                                  for V ≤ V_min (trapped at once)
 As the paper does, K comes from the slope of the linear part in V² and its intercept j, a and V_min
 from the curved part, and V_l is the smaller root of j = −V_l²/2K + (V_l − V_min)/a. The split between
 the parts is the one with the least total weighted SSE.
@@ -34,9 +35,18 @@ class PhenomFit:
 
 
 def model_L(V, K, V_l, a, V_min):
-    """L̃(V) of the model (m), for arrays of V (m/s)."""
+    """L̃(V) of the model (m), for arrays of V (m/s).
+
+    V_min is the speed at which the model's ball is trapped, so one launched at or below it travels
+    no distance: L̃ = 0 there, never the negative (V − V_min)/a of the viscous line extended.
+    """
     V = np.asarray(V, dtype=np.float64)
-    return np.where(V > V_l, (V**2 - V_l**2) / (2 * K) + (V_l - V_min) / a, (V - V_min) / a)
+    return np.where(V > V_l, (V**2 - V_l**2) / (2 * K) + (V_l - V_min) / a, np.maximum((V - V_min) / a, 0.0))
+
+
+def linear_intercept(K, V_l, a, V_min):
+    """j of the model's linear part L̃ = V²/2K + j above V_l (m): j = −V_l²/2K + (V_l − V_min)/a."""
+    return -V_l**2 / (2 * K) + (V_l - V_min) / a
 
 
 def _wls(x, w, Y):

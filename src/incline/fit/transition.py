@@ -1,6 +1,7 @@
 """α(θ) across angles: the transition angle θ_T and the divergence of L* (paper Sec. III).
 
-Public: TransitionFit, transition_angle, DivergenceFit, L_star_divergence, ALPHA_EXP_PREFACTOR.
+Public: TransitionFit, transition_angle, DivergenceFit, L_star_divergence, ALPHA_EXP_PREFACTOR,
+alpha_linear, alpha_exponential (the two branches, for the figures).
 Low branch: α = b − a′ sin θ, so θ_T = arcsin(b/a′) where it crosses zero. High branch:
 α = exp(−a D³ sin²θ) (paper eq. 2). The split is the one with the least total weighted SSE.
 """
@@ -15,6 +16,16 @@ ALPHA_EXP_PREFACTOR = 100.0  # m-1
 MIN_LOW = 3    # points on the linear branch (two would always fit exactly)
 MIN_HIGH = 2   # points on the exponential branch when there is one (one would fit exactly)
 _GN_ITER = 20
+
+
+def alpha_linear(theta_deg, b, a_prime):
+    """The low-angle branch α = b − a′ sin θ, m-1."""
+    return b - a_prime * np.sin(np.radians(theta_deg))
+
+
+def alpha_exponential(theta_deg, a, D, prefactor=ALPHA_EXP_PREFACTOR):
+    """The high-angle branch α = exp(−a D³ sin²θ), in cm-1 as the paper writes it; m-1."""
+    return prefactor * np.exp(-a * D**3 * np.sin(np.radians(theta_deg)) ** 2)
 
 
 @dataclass(frozen=True)
