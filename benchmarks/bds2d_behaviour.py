@@ -53,7 +53,7 @@ def tail_fit(L, censored, L_end, rng, n_boot=300):
         if xs.size < 5:
             continue
         a = xs.size / (xs.sum() + nc * cap)
-        d_boot.append(stats.kstest(xs, lambda v: cdf(v, a)).statistic)
+        d_boot.append(stats.kstest(xs, cdf, args=(a,)).statistic)
     p = float(np.mean(np.asarray(d_boot) >= d_obs)) if d_boot else float("nan")
     return dict(L0=L0, alpha=float(alpha), alpha_se=float(se), n_tail=int(x.size), ks_D=float(d_obs), ks_p=p)
 
@@ -132,7 +132,8 @@ def main():
         print(f"linear branch α = b - a' sin θ over θ <= {th[ok][k - 1]:.1f}°: b = {coef[1] / 100:.2f} 1/cm, "
               f"a' = {-coef[0] / 100:.1f} 1/cm, rms {100 * rel:.1f}%, zero crossing θ_T = {theta_T:.2f}°")
         tail = al[ok][k:]
-        print("beyond it α(θ) [1/cm]:", ", ".join(f"{t:.0f}°: {v / 100:.3f}" for t, v in zip(th[ok][k:], tail)))
+        pairs = zip(th[ok][k:], tail, strict=True)
+        print("beyond it α(θ) [1/cm]:", ", ".join(f"{t:.0f}°: {v / 100:.3f}" for t, v in pairs))
     # steady velocity: escaped balls' speed over the two halves of the line
     print()
     print(f"{'θ':>5} {'v 1st half':>10} {'v 2nd half':>10} {'n':>3} {'ratio':>6}   (cm/s, escaped balls)")

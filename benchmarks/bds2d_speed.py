@@ -9,7 +9,6 @@ import argparse
 import time
 
 import numba
-import numpy as np
 
 from incline import bds2d
 

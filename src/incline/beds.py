@@ -139,7 +139,7 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, sec
     # Its own stream, so that the base layer is the same with or without a second layer.
     rng2 = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(2,)))
     top = _second_layer(rng2, x, y, z, r, length, width, r_min, r_max, second_layer_fraction)
-    x, y, z, r = (np.concatenate([a, b]) for a, b in zip((x, y, z, r), top))
+    x, y, z, r = (np.concatenate([a, b]) for a, b in zip((x, y, z, r), top, strict=True))
     order = np.argsort(x, kind="stable")
     bed = make_bed(x[order], y[order], r[order], z=z[order], length=length, width=width, seed=int(seed))
     return bed.assign_attrs(fraction=mono.attrs["fraction"],

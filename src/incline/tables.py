@@ -50,6 +50,11 @@ def _rows(fit_ds, paper_rows):
     return rows
 
 
+def _get(row, key):
+    """A row's value, NaN where the fit has none."""
+    return row.get(key, math.nan)
+
+
 def table1(fit_ds, paper_rows, paper_a=0.03):
     """Table I as {"csv": str, "md": str, "tex": str}.
 
@@ -58,7 +63,6 @@ def table1(fit_ds, paper_rows, paper_a=0.03):
     paper_a: the paper's a (s⁻¹), printed in the note with its inconsistency.
     """
     rows = _rows(fit_ds, paper_rows)
-    nan = float("nan")
 
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
@@ -67,11 +71,9 @@ def table1(fit_ds, paper_rows, paper_a=0.03):
               "V_min_ci_high", "status"]
     w.writerow(header)
     for r in rows:
-        g = lambda k: r.get(k, nan)
-        w.writerow([_num(r["D_mm"]), _num(r["K_paper"]), _num(g("K")), _num(g("K_lo")), _num(g("K_hi")),
-                    _num(r["V_l_paper"]), _num(g("V_l")), _num(g("V_l_lo")), _num(g("V_l_hi")),
-                    _num(g("a")), _num(g("a_lo")), _num(g("a_hi")), _num(g("V_min")), _num(g("V_min_lo")),
-                    _num(g("V_min_hi")), "run" if r["run"] else "not run"])
+        ours = [_num(_get(r, p + end)) for p in ("K", "V_l", "a", "V_min") for end in ("", "_lo", "_hi")]
+        w.writerow([_num(r["D_mm"]), _num(r["K_paper"]), *ours[:3], _num(r["V_l_paper"]), *ours[3:],
+                    "run" if r["run"] else "not run"])
 
     note = (f"θ = 2°. Ours: 95% bootstrap CIs in brackets. The paper takes a = {paper_a} s⁻¹ and "
             "V_min ≈ 0 from D = 10.3 mm for every D; its a contradicts its own distances: with V_l = "
@@ -79,11 +81,11 @@ def table1(fit_ds, paper_rows, paper_a=0.03):
             "measured. We fit a and V_min per D rather than copying them.")
     cells = []
     for r in rows:
-        g = lambda k: r.get(k, nan)
         if not r["run"]:
             ours = ["not run"] * 4
         else:
-            ours = [_with_ci(g(p), g(p + "_lo"), g(p + "_hi")) for p in ("K", "V_l", "a", "V_min")]
+            ours = [_with_ci(_get(r, p), _get(r, p + "_lo"), _get(r, p + "_hi"))
+                    for p in ("K", "V_l", "a", "V_min")]
         cells.append([_num(r["D_mm"]), _num(r["K_paper"]) or "—", ours[0], _num(r["V_l_paper"]) or "—",
                       ours[1], ours[2], ours[3]])
     md_head = ["D (mm)", "K paper (m/s²)", "K ours (m/s²)", "V_l paper (cm/s)", "V_l ours (cm/s)",

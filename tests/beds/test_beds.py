@@ -188,7 +188,7 @@ def test_save_replaces_atomically(tmp_path, sand_patch):
     beds.save(sand_patch, path)
     assert beds.load(path).sizes["grain"] == sand_patch.sizes["grain"]
     broken = sand_patch.assign_attrs(bad=object())
-    with pytest.raises(Exception):
+    with pytest.raises(TypeError):
         beds.save(broken, path)
     assert os.listdir(tmp_path) == ["bed.nc"]
     assert beds.load(path).sizes["grain"] == sand_patch.sizes["grain"]

@@ -8,9 +8,6 @@ keep results (e.g. splitting _simulate into helpers) is checked to keep them exa
 """
 from pathlib import Path
 
-import numpy as np
-import xarray as xr
-
 from incline import bds2d
 
 OUT = Path(__file__).with_name("bds2d_reference.nc")

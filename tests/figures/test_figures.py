@@ -55,7 +55,8 @@ def test_figure_matches_baseline(fig_id):
     """The figure drawn from the committed test data is the committed baseline, within RMS TOL."""
     RESULTS.mkdir(exist_ok=True)
     expected = BASELINE / f"{fig_id}.png"
-    assert expected.exists(), f"no baseline {expected}: run python -m incline.figures.baselines tests/data tests/baseline {fig_id}"
+    assert expected.exists(), \
+        f"no baseline {expected}: run python -m incline.figures.baselines tests/data tests/baseline {fig_id}"
     actual = render_png(fig_id, RESULTS / f"{fig_id}.png")
     shutil.copyfile(expected, RESULTS / f"{fig_id}-expected.png")
     failure = compare_images(str(RESULTS / f"{fig_id}-expected.png"), str(actual), tol=TOL)

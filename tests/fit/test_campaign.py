@@ -2,8 +2,8 @@
 import numpy as np
 import pytest
 import xarray as xr
-
 from fit_synth import make_cube
+
 from incline import fit
 
 PHENOM = {"K": 0.5, "V_l": 0.2, "a": 1.0, "V_min": 0.03}

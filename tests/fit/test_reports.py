@@ -38,7 +38,7 @@ def test_table1_beside_the_paper():
     assert set(out) == {"csv", "md", "tex"}
     rows = list(csv.DictReader(io.StringIO(out["csv"])))
     assert len(rows) == len(ROWS)
-    for ours, paper in zip(rows, ROWS):
+    for ours, paper in zip(rows, ROWS, strict=True):
         assert float(ours["K_m_s2"]) == pytest.approx(paper["K_m_s2"], rel=1e-2)
         assert float(ours["V_l_cm_s"]) == pytest.approx(paper["V_l_cm_s"], rel=1e-2)
         assert float(ours["K_paper_m_s2"]) == pytest.approx(paper["K_m_s2"], rel=1e-2)

@@ -91,7 +91,10 @@ def test_arc_time_closed_form(c):
     over the top (C > 0) and from a turning point (C < 0)."""
     B = 2 * G / 1.2e-3
     C = c * 2 * B
-    w2 = lambda f: C + 2 * B * math.sin(f / 2) ** 2
+
+    def w2(f):
+        return C + 2 * B * math.sin(f / 2) ** 2
+
     if C < 0:
         phi0 = 2 * math.asin(math.sqrt(-c))
         phi1 = phi0 + 0.3
@@ -224,7 +227,7 @@ def test_trapped_fraction_falls_with_theta():
             for th in thetas]
     assert frac[0] > 0.95
     assert frac[-1] < frac[0] - 0.3
-    assert all(b <= a + 0.1 for a, b in zip(frac, frac[1:])), frac
+    assert all(b <= a + 0.1 for a, b in zip(frac, frac[1:], strict=False)), frac
 
 
 def test_same_seed_same_output_across_chunks_and_threads():

@@ -7,7 +7,8 @@ FIGURE_SHARED = sorted(str(p) for p in FIGURE_DIR.iterdir()
 
 
 def figure_code(module):
-    return [str(FIGURE_DIR / f"{module}.py")] + FIGURE_SHARED + sources("figurefile", "fit", "launch", "constants", "records")
+    library = sources("figurefile", "fit", "launch", "constants", "records")
+    return [str(FIGURE_DIR / f"{module}.py")] + FIGURE_SHARED + library
 
 
 def figure_files(stem):

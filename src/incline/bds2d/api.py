@@ -85,7 +85,7 @@ def run_batch(line, D, theta_deg, V_i, n_balls, seed, params=None, progress=None
     err = status == records.ERROR
     stop_distance[err] = np.nan
     mean_speed[err] = np.nan
-    reasons = [_reason(s, e) for s, e in zip(status, out["error"])]
+    reasons = [_reason(s, e) for s, e in zip(status, out["error"], strict=True)]
     ds = records.ball_dataset(stop_distance, stop_time, status, out["n_collisions"], airborne, mean_speed,
                               attrs=dict(engine="bds2d", D=float(D), theta_deg=float(theta_deg),
                                          V_i=float(V_i), e_n=params.e_n, mu=params.mu,

@@ -221,7 +221,9 @@ def _slide_step(ball, t, t_max, theta, g, ax, length, pieces):
 
 @njit(cache=True, inline="always")
 def _collide(ball, p, e_n, mu, v_contact, g, theta, ax, az):
-    """The impulse at a collision with the piece p (a PIECE record): (ball after it, energy dissipated per unit mass, arcs begun)."""
+    """The impulse at a collision with the piece p (a PIECE record).
+
+    Returns the ball after it, the energy dissipated per unit mass, and 1 if an arc begins (else 0)."""
     x, z, vx, vz, psi, om = ball.x, ball.z, ball.vx, ball.vz, ball.psi, ball.om
     if p.kind == FLAT_PIECE:
         nx_ = 0.0

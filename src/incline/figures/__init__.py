@@ -55,11 +55,11 @@ def _metadata(fmt):
     if fmt == "png":
         return {"Software": None}
     if fmt == "pdf":
-        date = (datetime.datetime.fromtimestamp(int(epoch), tz=datetime.timezone.utc)
+        date = (datetime.datetime.fromtimestamp(int(epoch), tz=datetime.UTC)
                 if epoch else None)
         return {"Creator": None, "Producer": None, "CreationDate": date}
     if fmt == "svg":
-        date = (datetime.datetime.fromtimestamp(int(epoch), tz=datetime.timezone.utc).isoformat()
+        date = (datetime.datetime.fromtimestamp(int(epoch), tz=datetime.UTC).isoformat()
                 if epoch else None)
         return {"Creator": None, "Date": date}
     return None

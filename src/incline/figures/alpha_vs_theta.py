@@ -7,8 +7,22 @@ the title names the engine.
 """
 import numpy as np
 
-from incline.figures._common import (CM, XI, D_label, engine_title, labelled, mark_theta_T, marker_for_D, marker_kw,
-                                     new_figure, pick, point_errorbars, scalar, styled, values)
+from incline.figures._common import (
+    CM,
+    XI,
+    D_label,
+    engine_title,
+    labelled,
+    mark_theta_T,
+    marker_for_D,
+    marker_kw,
+    new_figure,
+    pick,
+    point_errorbars,
+    scalar,
+    styled,
+    values,
+)
 from incline.fit import alpha_exponential, alpha_linear
 
 

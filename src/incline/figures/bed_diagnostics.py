@@ -36,7 +36,7 @@ def plot(bed, diagnostics, patch_mm=(8.0, 4.0)):
     psi_abs = np.abs(psi_local) if psi_local is not None and psi_local.shape == x.shape else None
     px, py = patch_mm
     inside = (x < px + r) & (y < py + r)
-    circles = [Circle((xi, yi), ri) for xi, yi, ri in zip(x[inside], y[inside], r[inside])]
+    circles = [Circle((xi, yi), ri) for xi, yi, ri in zip(x[inside], y[inside], r[inside], strict=True)]
     if circles:
         coll = PatchCollection(circles, cmap="viridis", edgecolor="k", linewidth=0.3)
         if psi_abs is not None:

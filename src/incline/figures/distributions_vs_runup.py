@@ -5,8 +5,22 @@ Each is drawn with its mean L̃ ± SE from the fit file marked above it.
 """
 import numpy as np
 
-from incline.figures._common import (CM, LMEAN, VI, XI, D_label, engine_title, nearest_values, new_figure, no_data, pick,
-                                     scalar, styled, trapped_distances, values)
+from incline.figures._common import (
+    CM,
+    LMEAN,
+    VI,
+    XI,
+    D_label,
+    engine_title,
+    nearest_values,
+    new_figure,
+    no_data,
+    pick,
+    scalar,
+    styled,
+    trapped_distances,
+    values,
+)
 
 PAPER_RUNUPS = (0.005, 0.045, 0.105, 0.165)   # m, Fig. 6
 
@@ -30,7 +44,7 @@ def plot(cube, fit, bins=20, D=None, theta=None, Xi=PAPER_RUNUPS):
     else:
         edges = np.linspace(0.0, float(np.max(pooled)) * 1.05, bins + 1)
     top = 0.0
-    for k, (x, (trapped, others)) in enumerate(zip(runups, samples)):
+    for k, (x, (trapped, others)) in enumerate(zip(runups, samples, strict=True)):
         color = f"C{k}"
         V = scalar(fit, "V_i", D=D, theta=theta, Xi=x)
         label = f"{XI} = {x * CM:.3g} cm" + (f" ({VI} = {V * CM:.2g} cm/s)" if np.isfinite(V) else "")

@@ -7,8 +7,20 @@ has K (solid over its range, dotted below); the top axis gives V_i.
 import numpy as np
 
 from incline.constants import STEEL_DENSITY
-from incline.figures._common import (CM, LMEAN, VI, D_label, engine_title, marker_for_D, marker_kw, new_figure, pick,
-                                     point_errorbars, styled, values)
+from incline.figures._common import (
+    CM,
+    LMEAN,
+    VI,
+    D_label,
+    engine_title,
+    marker_for_D,
+    marker_kw,
+    new_figure,
+    pick,
+    point_errorbars,
+    styled,
+    values,
+)
 from incline.figures.mean_vs_runup import linear_part
 from incline.launch import speed_from_runup
 

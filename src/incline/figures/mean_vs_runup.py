@@ -6,8 +6,21 @@ lacks V_l, a or V_min, j is the SE-weighted mean of L̃ − V²/2K over the line
 """
 import numpy as np
 
-from incline.figures._common import (CM, LMEAN, XI, D_label, engine_title, marker_for_D, marker_kw, new_figure, pick,
-                                     point_errorbars, scalar, styled, values)
+from incline.figures._common import (
+    CM,
+    LMEAN,
+    XI,
+    D_label,
+    engine_title,
+    marker_for_D,
+    marker_kw,
+    new_figure,
+    pick,
+    point_errorbars,
+    scalar,
+    styled,
+    values,
+)
 from incline.fit import linear_intercept
 from incline.launch import runup_from_speed, speed_from_runup
 

@@ -6,8 +6,23 @@ max(V_min, 0); V_l is marked on each curve.
 """
 import numpy as np
 
-from incline.figures._common import (CM, LMEAN, V_L, VI, D_label, engine_title, finite, marker_for_D, marker_kw,
-                                     new_figure, pick, point_errorbars, scalar, styled, values)
+from incline.figures._common import (
+    CM,
+    LMEAN,
+    V_L,
+    VI,
+    D_label,
+    engine_title,
+    finite,
+    marker_for_D,
+    marker_kw,
+    new_figure,
+    pick,
+    point_errorbars,
+    scalar,
+    styled,
+    values,
+)
 from incline.fit import model_L
 
 

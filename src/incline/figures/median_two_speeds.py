@@ -4,8 +4,7 @@ The claim it shows is that θ_T does not depend on V_i; both θ_T and their CIs 
 """
 import numpy as np
 
-from incline.figures._common import (CM, LSTAR, VI, XI, D_label, engine_title, labelled, new_figure, pick,
-                                     styled, values)
+from incline.figures._common import CM, LSTAR, VI, XI, D_label, engine_title, labelled, new_figure, pick, styled, values
 from incline.figures.median_vs_theta import draw_median_curves
 
 

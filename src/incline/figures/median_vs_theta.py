@@ -5,9 +5,25 @@ L* is the Kaplan–Meier median of the fit file, with its CI as error bars; the 
 """
 import numpy as np
 
-from incline.figures._common import (CM, FIG4_MARKERS, LSTAR, THETA_T, XI, D_label, engine_title, labelled, mark_theta_T,
-                                     marker_for_D, marker_kw, new_figure, pick, point_errorbars, scalar,
-                                     styled, values)
+from incline.figures._common import (
+    CM,
+    FIG4_MARKERS,
+    LSTAR,
+    THETA_T,
+    XI,
+    D_label,
+    engine_title,
+    labelled,
+    mark_theta_T,
+    marker_for_D,
+    marker_kw,
+    new_figure,
+    pick,
+    point_errorbars,
+    scalar,
+    styled,
+    values,
+)
 
 
 def draw_median_curves(ax, fit, thetas, color, label, marker, row=0, **sel):

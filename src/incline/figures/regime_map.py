@@ -17,7 +17,7 @@ def regime_names(fit):
     flags = attrs.get("flag_values", [0, 1, 2])
     meanings = str(attrs.get("flag_meanings", "A B C")).split()
     names = {}
-    for value, meaning in zip(np.atleast_1d(flags), meanings):
+    for value, meaning in zip(np.atleast_1d(flags), meanings, strict=False):
         letter, _, words = meaning.partition("_")
         names[int(value)] = (letter, words.replace("_", " "))
     return names

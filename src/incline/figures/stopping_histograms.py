@@ -6,8 +6,22 @@ escaped ones included), so it is the maximum-likelihood fit, not a fit to the bi
 """
 import numpy as np
 
-from incline.figures._common import (CM, L_0, MM, PANEL_LETTERS, XI, D_label, engine_title, new_figure, no_data,
-                                     pick, scalar, styled, trapped_distances, values)
+from incline.figures._common import (
+    CM,
+    L_0,
+    MM,
+    PANEL_LETTERS,
+    XI,
+    D_label,
+    engine_title,
+    new_figure,
+    no_data,
+    pick,
+    scalar,
+    styled,
+    trapped_distances,
+    values,
+)
 
 
 @styled

@@ -126,7 +126,8 @@ def thresholds(fits, pv):
             travel = float(np.nanmedian(ds["L_mean"].values[iD, it])) * 1e2
     rows.append(row("energy.travel_before_trapping", "fig08", f"balls travel about 15 cm before trapping "
                     f"(D = {tr['D_mm']} mm, 0.5 ≤ X_i ≤ 18.5 cm)", float(tr["value"]), travel, "cm (median L̃)",
-                    f"±{TOLERANCES['travel_rel']:.0%}", ok=rel_ok(travel, float(tr["value"]), TOLERANCES["travel_rel"])))
+                    f"±{TOLERANCES['travel_rel']:.0%}",
+                    ok=rel_ok(travel, float(tr["value"]), TOLERANCES["travel_rel"])))
     return rows
 
 

@@ -28,7 +28,7 @@ def _same(a, b):
     """Two lists of numbers equal as sets, within the setup tolerance."""
     a, b = sorted(float(x) for x in a), sorted(float(x) for x in b)
     return len(a) == len(b) and all(abs(x - y) <= TOLERANCES["setup_rel"] * max(abs(x), abs(y), 1e-12)
-                                    for x, y in zip(a, b))
+                                    for x, y in zip(a, b, strict=True))
 
 
 def _row(rid, claim, paper, ours, same, units="", note=""):
@@ -162,7 +162,8 @@ def _grids(pv, setup):
                 f"balls: {c['n_balls']}, theta_deg: {_num(min(th))}–{_num(max(th))} ({len(th)})")
         t = spec["theta_deg"]
         same = (_same(c["Xi_cm"], spec["Xi_cm"]) and _same(c["D_mm"], [spec["D_mm"]])
-                and c["n_balls"] == spec["balls"] and len(th) == t["count"] and _same([min(th), max(th)], [t["min"], t["max"]]))
+                and c["n_balls"] == spec["balls"] and len(th) == t["count"]
+                and _same([min(th), max(th)], [t["min"], t["max"]]))
     rows.append(_row("transition.theta_T_independent_of_Vi", "grid: transition.theta_T_independent_of_Vi",
                      _show(spec), ours, same))
     return rows

@@ -138,7 +138,7 @@ def fig05(fits, pv):
     rows, thetas = [], []
     paper_T = next((float(e["value"]) for e in pv["transition"]["theta_AB_deg"] if float(e["D_mm"]) == D), None)
     mid = 0.5 * (spec["theta_deg"]["min"] + spec["theta_deg"]["max"])
-    for V_cm, Xi_cm in zip(spec["Vi_cm_s"], spec["Xi_cm"]):
+    for V_cm, Xi_cm in zip(spec["Vi_cm_s"], spec["Xi_cm"], strict=True):
         Xi_cm = float(Xi_cm)
         t = at(ds, "theta_T", D_mm=D, Xi_cm=Xi_cm)
         thetas.append(t)
