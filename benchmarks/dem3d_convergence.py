@@ -1,4 +1,4 @@
-"""dem3d: does the stop-distance distribution depend on t_c or dt? (issue 3, DESIGN §4)
+"""dem3d: does the stop-distance distribution depend on t_c or dt? (issue 3; docs/physics.md, "dem3d")
 
 Run:  python benchmarks/dem3d_convergence.py [--balls 200] [--theta 2.0] [--D 2e-3] [--Xi 0.002]
                                             [--radii-mm 0.20 0.25] [--jitter-mm 0]

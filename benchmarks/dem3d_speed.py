@@ -10,7 +10,7 @@ Cases
   three-grain pocket (three contacts every step);
 - flight: a 2 mm elastic ball bouncing 5 mm high over the sand bed, stepped (jumps off: the cost of an
   airborne step) and jumped (the cost per simulated airborne step with exact ballistic jumps);
-- reference points (DESIGN/issue 3): D=2 mm, θ=3.5°, X_i=0.2 cm on sand; D=10.3 mm, θ=2°,
+- reference points (issue 3): D=2 mm, θ=3.5°, X_i=0.2 cm on sand; D=10.3 mm, θ=2°,
   X_i=10.5 cm on sand; D=5 mm, θ=1°, V_i=30 cm/s on the md bed (1 mm grains). Beds: beds.generate
   (sand r 0.20–0.25 mm, md r 0.5 mm, fraction 0.8, 0.3 m × 0.02 m).
 """

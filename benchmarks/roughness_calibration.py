@@ -1,4 +1,5 @@
-"""Calibrate the rough bed's roughness against the paper's trapping numbers (DESIGN §4, "Roughness is physics").
+"""Calibrate the rough bed's roughness against the paper's trapping numbers (docs/physics.md, "Roughness
+and dissipation").
 
 Run:  python benchmarks/roughness_calibration.py sand [--jitter-mm 0 0.05 0.1 0.15 0.2]
           [--layer 0 0.02 0.05 0.1] [--radii-mm 0.20 0.25] [--bed-seed 1] [--balls 100] [--length-cm 30]

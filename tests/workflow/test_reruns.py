@@ -1,4 +1,4 @@
-"""Edit the config or the code, rerun only what changed (DESIGN §3).
+"""Edit the config or the code, rerun only what changed (README, "Editing the config and rerunning").
 
 One real run of the tiny config; each test edits a copy of the finished tree and compares the jobs
 `snakemake -n` plans with the exact set the edit should touch.
