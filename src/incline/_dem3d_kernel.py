@@ -15,11 +15,12 @@ from numba import njit, prange
 # float parameter vector
 F_DT, F_R, F_M, F_I, F_GX, F_GY, F_GZ, F_K, F_ETA, F_KT, F_ETAT, F_MU = range(12)
 F_TOP, F_VSTOP, F_TREST, F_LPLANE, F_SKIN, F_RMAX, F_ZGMAX, F_W = range(12, 20)
-F_X0, F_CX, F_CY, F_OVERLAP_MAX, F_SHEET = range(20, 25)
-N_FLOAT = 25
+F_X0, F_CX, F_CY, F_OVERLAP_MAX, F_SHEET, F_MU_ROLL, F_KR0, F_CR0 = range(20, 28)
+N_FLOAT = 28
 # int parameter vector
-I_LAW, I_CLIP, I_NMAX, I_NX, I_NY, I_SAMPLE_EVERY, I_STOP_RULE, I_LISTCAP, I_JUMPS = range(9)
-N_INT = 9
+I_LAW, I_CLIP, I_NMAX, I_NX, I_NY, I_SAMPLE_EVERY, I_STOP_RULE, I_LISTCAP, I_JUMPS, I_LEVER = range(10)
+N_INT = 10
+LEVER_BALL, LEVER_REDUCED = 0, 1
 
 MAXC = 16  # simultaneous contacts a ball can hold
 
@@ -28,8 +29,8 @@ R_STATUS, R_STEP, R_REST_STEPS, R_ERR, R_NCOLL, R_AIR_STEPS, R_CONTACT_STEPS = r
 R_FREE_STEPS, R_JUMPS, R_JUMPED_STEPS, R_REBUILDS, R_NSAMP, R_NEV, R_NFL, R_OVERFLOW = range(7, 15)
 R_NC_END = 15
 N_IRES = 16
-Q_X, Q_Y, Q_Z, Q_ERRVAL, Q_ERRPARTNER, Q_TAKEOFF_X = range(6)
-N_FRES = 6
+Q_X, Q_Y, Q_Z, Q_ERRVAL, Q_ERRPARTNER, Q_TAKEOFF_X, Q_ROLL_WORK = range(7)
+N_FRES = 7
 
 ST_TRAPPED, ST_ESCAPED, ST_TIMEOUT, ST_ERROR = 0, 1, 2, 3
 ERR_NONE, ERR_NAN, ERR_OVERLAP, ERR_LIST, ERR_CONTACTS = 0, 1, 2, 3, 4
@@ -193,6 +194,36 @@ def _contact_force(nx_, ny_, nz_, delta, is_new, vx, vy, vz, wx, wy, wz, hx, hy,
             xx, xy, xz)
 
 
+@njit(cache=True, inline="always")
+def _rolling_torque(nx_, ny_, nz_, fn, wx, wy, wz, hwx, hwy, hwz, mx, my, mz, lever, kr, cr, mu_r, dt):
+    """EPSD rolling resistance (Ai et al., Powder Technol. 206, 269 (2011), model C) on the ball.
+
+    A torque spring M grows by -k_r ω_r dt, ω_r the ball's angular velocity perpendicular to n (the
+    partner is fixed), and is capped at μ_r · lever · F_n; below the cap a dashpot -c_r ω_r adds to
+    it, at the cap the damping is off. w is the predicted angular velocity the dashpot sees, hw the
+    half-step one the spring grows with. Returns (torque, spring) as 6 numbers.
+    """
+    if fn <= 0.0 or lever <= 0.0:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    hwn = hwx * nx_ + hwy * ny_ + hwz * nz_
+    # keep the spring in the current tangent plane, then grow it
+    mn = mx * nx_ + my * ny_ + mz * nz_
+    mx = mx - mn * nx_ - kr * (hwx - hwn * nx_) * dt
+    my = my - mn * ny_ - kr * (hwy - hwn * ny_) * dt
+    mz = mz - mn * nz_ - kr * (hwz - hwn * nz_) * dt
+    mmax = mu_r * lever * fn
+    m2 = mx * mx + my * my + mz * mz
+    if m2 > mmax * mmax:
+        s = mmax / math.sqrt(m2)
+        mx *= s
+        my *= s
+        mz *= s
+        return mx, my, mz, mx, my, mz
+    wn = wx * nx_ + wy * ny_ + wz * nz_
+    return (mx - cr * (wx - wn * nx_), my - cr * (wy - wn * ny_), mz - cr * (wz - wn * nz_),
+            mx, my, mz)
+
+
 @njit(cache=True)
 def _flight_steps(speed, gnorm, gap, dt):
     """Whole steps the ball can fly before its surface can have moved by gap."""
@@ -256,6 +287,11 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
     kt = fp[F_KT]
     etat = fp[F_ETAT]
     mu = fp[F_MU]
+    mu_r = fp[F_MU_ROLL]
+    rolling = mu_r > 0.0
+    kr0 = fp[F_KR0]
+    cr0 = fp[F_CR0]
+    reduced = ip[I_LEVER] == LEVER_REDUCED
     top = fp[F_TOP]
     sheet = fp[F_SHEET] > 0.0
     law = ip[I_LAW]
@@ -278,12 +314,13 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
     lr = np.empty(cap)
     lid = np.empty(cap, dtype=np.int64)
     tab_id = np.zeros((2, MAXC), dtype=np.int64)
-    tab_xi = np.zeros((2, MAXC, 3))
+    tab_xi = np.zeros((2, MAXC, 6))   # per contact: tangential spring, rolling torque spring
     cnx = np.empty(MAXC)
     cny = np.empty(MAXC)
     cnz = np.empty(MAXC)
     cdl = np.empty(MAXC)
     cid = np.empty(MAXC, dtype=np.int64)
+    clv = np.empty(MAXC)    # rolling lever arm of each contact
 
     px, py, pz = p0[0], p0[1], p0[2]
     vx, vy, vz = v0[0], v0[1], v0[2]
@@ -330,6 +367,10 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
     next_sample = 0
     worst = 0.0
     worst_id = 0
+    roll_work = 0.0
+    rtx = 0.0
+    rty = 0.0
+    rtz = 0.0
     dts = 0.0    # the springs do not grow in the evaluation at t = 0
     first = True
 
@@ -448,6 +489,7 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
                 cnz[nn] = ez * inv
                 cdl[nn] = lim - d
                 cid[nn] = lid[q]
+                clv[nn] = R * lr[q] / lim if reduced else R
                 nn += 1
         if pz < R and nn < MAXC:  # the flat base
             cnx[nn] = 0.0
@@ -455,6 +497,7 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
             cnz[nn] = 1.0
             cdl[nn] = R - pz
             cid[nn] = BASE
+            clv[nn] = R     # a plane: the reduced radius is R too
             nn += 1
         if sheet and px < R and pz > top and nn < MAXC:
             # the sheet: a half-plane at top for x < 0, its edge a line along y at (0, top)
@@ -466,6 +509,7 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
                     cnz[nn] = 1.0
                     cdl[nn] = R - hgt
                     cid[nn] = SHEET
+                    clv[nn] = 0.0   # the smooth launch sheet has no rolling resistance
                     nn += 1
             else:
                 d = math.sqrt(px * px + hgt * hgt)
@@ -475,6 +519,7 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
                     cnz[nn] = hgt / d
                     cdl[nn] = R - d
                     cid[nn] = SHEET
+                    clv[nn] = 0.0
                     nn += 1
         if too_many or nn >= MAXC:
             status = ST_ERROR
@@ -489,6 +534,9 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
         tx = 0.0
         ty = 0.0
         tz = 0.0
+        rtx = 0.0
+        rty = 0.0
+        rtz = 0.0
         worst = 0.0
         t_now = step * dt
         for c in range(nn):
@@ -497,12 +545,18 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
             xx = 0.0
             xy = 0.0
             xz = 0.0
+            mx = 0.0
+            my = 0.0
+            mz = 0.0
             for q in range(n_old):
                 if tab_id[old, q] == pid:
                     is_new = False
                     xx = tab_xi[old, q, 0]
                     xy = tab_xi[old, q, 1]
                     xz = tab_xi[old, q, 2]
+                    mx = tab_xi[old, q, 3]
+                    my = tab_xi[old, q, 4]
+                    mz = tab_xi[old, q, 5]
                     break
             delta = cdl[c]
             if delta > worst:
@@ -517,6 +571,19 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
             tx += ctx
             ty += cty
             tz += ctz
+            if rolling:
+                lever = clv[c]
+                fn = cfx * cnx[c] + cfy * cny[c] + cfz * cnz[c]
+                kf = 1.0 if law == 0 else 1.5 * math.sqrt(delta)   # tangent stiffness / k
+                rmx, rmy, rmz, mx, my, mz = _rolling_torque(
+                    cnx[c], cny[c], cnz[c], fn, uwx, uwy, uwz, hwx, hwy, hwz, mx, my, mz, lever,
+                    kr0 * kf * lever * lever, cr0 * math.sqrt(kf) * lever, mu_r, dts)
+                rtx += rmx
+                rty += rmy
+                rtz += rmz
+                tab_xi[new, c, 3] = mx
+                tab_xi[new, c, 4] = my
+                tab_xi[new, c, 5] = mz
             tab_id[new, c] = pid
             tab_xi[new, c, 0] = xx
             tab_xi[new, c, 1] = xy
@@ -537,12 +604,15 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
         ax = fx * inv_m + gxx
         ay = fy * inv_m + gyy
         az = fz * inv_m + gzz
-        alx = tx * inv_i
-        aly = ty * inv_i
-        alz = tz * inv_i
+        alx = (tx + rtx) * inv_i
+        aly = (ty + rty) * inv_i
+        alz = (tz + rtz) * inv_i
 
         if first:
             first = False
+            if rolling:
+                # this torque acts over the first half kick only
+                roll_work += 0.5 * dt * (rtx * wx + rty * wy + rtz * wz)
             if every > 0 and ns_cap > 0:
                 samples[0, 0] = 0.0
                 samples[0, 1] = px
@@ -565,6 +635,8 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
         wx = hwx + hdt * alx
         wy = hwy + hdt * aly
         wz = hwz + hdt * alz
+        if rolling:
+            roll_work += dt * (rtx * wx + rty * wy + rtz * wz)
         if nc > 0:
             contact_steps += 1
         else:
@@ -640,6 +712,7 @@ def _run_ball(p0, v0, w0, fp, ip, gx, gy, gz, gr, gid, cell_start,
     fres[Q_ERRVAL] = worst / R
     fres[Q_ERRPARTNER] = worst_id
     fres[Q_TAKEOFF_X] = takeoff_x
+    fres[Q_ROLL_WORK] = roll_work
 
 
 @njit(cache=True, parallel=True)

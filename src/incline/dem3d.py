@@ -1,6 +1,6 @@
 """Soft-sphere DEM of one steel ball on a fixed bed of grains (Dippel et al., PRE 54 6845, PRE 56 3645).
 
-Public: Params, trace, run_batch, launch_state, contact_constants, effective_restitution.
+Public: Params, trace, run_batch, launch_state, contact_constants, rolling_constants, effective_restitution.
 Units are SI; the frame is the plane's: x downhill, y across the slope (periodic with the bed's
 width), z normal to the plane; gravity is g (sin θ, 0, -cos θ). The kernels live in _dem3d_kernel.
 
@@ -27,6 +27,7 @@ import xarray as xr
 from incline import records
 from incline import _dem3d_kernel as K
 
+ROLL_LEVERS = ("ball", "reduced")
 STATUS_NAMES = {records.TRAPPED: "trapped", records.ESCAPED: "escaped", records.TIMEOUT: "timeout",
                 records.ERROR: "error"}
 
@@ -47,6 +48,9 @@ class Params:
     clip_normal: bool = False    # clip F_n at zero (no attraction): raises the effective e, see module doc
     tangential_damping: bool = True    # tangential dashpot with the normal damping ratio (η_t = 2/7 η)
     hertz_v_ref: float = 0.1     # hertz only: the impact speed, m/s, whose contact lasts t_c
+    mu_roll: float = 0.0         # rolling resistance coefficient (EPSD): torque cap μ_r · lever · F_n; 0 = off
+    roll_lever: str = "ball"     # lever arm: "ball" (R) or "reduced" (R r/(R + r), LIGGGHTS epsd2)
+    roll_damping: float = 0.3    # damping ratio of the rolling spring below its cap (Ai et al. 2011)
 
     def __post_init__(self):
         def need(ok, field, what):
@@ -57,7 +61,8 @@ class Params:
             value = getattr(self, field)
             return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
-        for field in ("e_n", "mu", "t_c", "g", "density", "v_stop", "t_rest", "t_max", "hertz_v_ref"):
+        for field in ("e_n", "mu", "t_c", "g", "density", "v_stop", "t_rest", "t_max", "hertz_v_ref",
+                      "mu_roll", "roll_damping"):
             need(real(field), field, "must be a finite number")
         need(0.0 < self.e_n <= 1.0, "e_n", "restitution must lie in (0, 1]")
         need(self.mu >= 0.0, "mu", "friction coefficient must be >= 0")
@@ -68,6 +73,9 @@ class Params:
         need(self.t_rest > 0.0, "t_rest", "must be > 0")
         need(self.t_max > 0.0, "t_max", "must be > 0")
         need(self.hertz_v_ref > 0.0, "hertz_v_ref", "must be > 0")
+        need(0.0 <= self.mu_roll <= 1.0, "mu_roll", "rolling resistance coefficient must lie in [0, 1]")
+        need(self.roll_lever in ROLL_LEVERS, "roll_lever", f"must be one of {', '.join(ROLL_LEVERS)}")
+        need(0.0 <= self.roll_damping <= 1.0, "roll_damping", "damping ratio must lie in [0, 1]")
         if self.dt is not None:
             need(real("dt") and self.dt > 0.0, "dt", "must be a positive number or None")
             need(self.dt <= self.t_c / 50.0 * (1.0 + 1e-9), "dt",
@@ -132,6 +140,15 @@ def contact_constants(params, mass):
         kt = 2.0 / 7.0 * 1.5 * k    # times sqrt(δ): 2/7 of the tangent stiffness dF/dδ
     etat = 2.0 / 7.0 * eta if params.tangential_damping else 0.0
     return k, eta, kt, etat
+
+
+def rolling_constants(params, mass, R, k):
+    """(k_r / lever², c_r / lever) of the EPSD rolling spring, Ai et al. (2011): k_r = 2.25 μ_r² lever² k
+    and c_r = 2 η_r sqrt(I_r k_r), I_r = I + m R² = 7/5 m R² the ball's rolling inertia about the contact
+    (the partner is fixed). For hertz the kernel scales k by the tangent stiffness 1.5 √δ."""
+    kr0 = 2.25 * params.mu_roll**2 * k
+    cr0 = 2.0 * params.roll_damping * math.sqrt(1.4 * mass * R * R * kr0)
+    return kr0, cr0
 
 
 def effective_restitution(params):
@@ -236,6 +253,8 @@ def _setup(bed, D, theta_deg, params, t_max, sample_every, stop_rule, jumps=True
     fp[K.F_CY] = grid["cy"]
     fp[K.F_OVERLAP_MAX] = 0.05
     fp[K.F_SHEET] = 1.0
+    fp[K.F_MU_ROLL] = params.mu_roll
+    fp[K.F_KR0], fp[K.F_CR0] = rolling_constants(params, m, R, k)
     ip = np.zeros(K.N_INT, dtype=np.int64)
     ip[K.I_LAW] = 0 if params.contact_law == "linear" else 1
     ip[K.I_CLIP] = int(bool(params.clip_normal))
@@ -245,6 +264,7 @@ def _setup(bed, D, theta_deg, params, t_max, sample_every, stop_rule, jumps=True
     ip[K.I_SAMPLE_EVERY] = sample_every
     ip[K.I_STOP_RULE] = int(bool(stop_rule))
     ip[K.I_JUMPS] = int(bool(jumps))
+    ip[K.I_LEVER] = K.LEVER_BALL if params.roll_lever == "ball" else K.LEVER_REDUCED
     reach = R + grid["rmax"] + skin
     span = int(math.ceil(2.0 * reach / min(grid["cx"], grid["cy"]))) + 2
     ip[K.I_LISTCAP] = max(16, span * span * max(grid["occupancy"], 1))
@@ -354,7 +374,8 @@ def trace(bed, D, theta_deg, pos, vel, omega, params=None, t_max=None, sample_dt
         contact_law=params.contact_law, clip_normal=int(bool(params.clip_normal)),
         n_contact_steps=int(ires[K.R_CONTACT_STEPS]), n_free_steps=int(ires[K.R_FREE_STEPS]),
         n_jumps=int(ires[K.R_JUMPS]), n_jumped_steps=int(ires[K.R_JUMPED_STEPS]),
-        n_list_builds=int(ires[K.R_REBUILDS]),
+        n_list_builds=int(ires[K.R_REBUILDS]), mu_roll=params.mu_roll, roll_lever=params.roll_lever,
+        roll_work=float(fres[K.Q_ROLL_WORK]),
     )
     return ds
 

@@ -18,6 +18,9 @@ def params(engine, settings):
             density=settings.get("density_kg_m3", 7850.0), v_stop=settings["v_stop_cm_s"] / 100,
             t_rest=settings["t_rest_s"], t_max=settings["t_max_s"],
             contact_law=settings["contact_law"], clip_normal=settings["clip_normal_force"],
+            mu_roll=settings.get("mu_roll", dem3d.Params.mu_roll),
+            roll_lever=settings.get("roll_lever", dem3d.Params.roll_lever),
+            roll_damping=settings.get("roll_damping", dem3d.Params.roll_damping),
         )
     if engine == "bds2d":
         return bds2d.Params(e_n=settings["e_n"], mu=settings["mu"], g=settings.get("g_m_s2", 9.81),

@@ -7,7 +7,7 @@ rule bed:
     output:
         "results/beds/{bed}.nc",
     params:
-        bed=lambda w: plain(config["beds"][w.bed]),
+        bed=lambda w: plain(grid.bed_geometry(config, w.bed)),
     log:
         "logs/bed/{bed}.log",
     benchmark:

@@ -8,7 +8,7 @@ rule simulate:
     output:
         "results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
     params:
-        engine=lambda w: plain(grid.engine_settings(config, w.engine)),
+        engine=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
         batch_size=lambda w: grid.batch_size(config, w.engine),
         seed=config["seed"],
     log:
@@ -38,7 +38,7 @@ rule trace:
     output:
         "results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
     params:
-        engine=lambda w: plain(grid.engine_settings(config, w.engine)),
+        engine=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
         run=trace_settings,
     log:
         "logs/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.log",
