@@ -20,7 +20,9 @@ import time
 
 import numba
 import numpy as np
+from numba import njit
 
+from incline.dem3d import contact
 from incline import beds, dem3d, launch
 
 
@@ -31,6 +33,77 @@ def best(f, repeat):
         out = f()
         t_best = min(t_best, time.process_time() - t0)
     return t_best, out
+
+
+@njit
+def _reference_contacts(n, normal_x, normal_z, overlap, dt, k, eta, kt, mu, R):
+    """The floor: a plain linear spring-dashpot, a Cundall–Strack spring with a Coulomb cap, and the
+    torque, written minimally and inlined, evaluated n times on a ball rolling over a fixed sphere."""
+    fx = fy = fz = tx = ty = tz = 0.0
+    sx = sy = sz = 0.0
+    for i in range(n):
+        j = i % normal_x.size
+        nx_, ny_, nz_ = normal_x[j], 0.0, normal_z[j]
+        delta = overlap[j]
+        vx, vy, vz, wy = 0.1, 0.0, -1e-3 * nx_, 100.0
+        cvx = vx - R * wy * nz_
+        cvy = vy
+        cvz = vz + R * wy * nx_
+        vn = cvx * nx_ + cvy * ny_ + cvz * nz_
+        fn = k * delta - eta * vn
+        vtx, vty, vtz = cvx - vn * nx_, cvy - vn * ny_, cvz - vn * nz_
+        sn = sx * nx_ + sy * ny_ + sz * nz_
+        sx, sy, sz = sx - sn * nx_ + vtx * dt, sy - sn * ny_ + vty * dt, sz - sn * nz_ + vtz * dt
+        ftx, fty, ftz = -kt * sx, -kt * sy, -kt * sz
+        ft2 = ftx * ftx + fty * fty + ftz * ftz
+        lim = mu * fn
+        if ft2 > lim * lim:
+            c = lim / math.sqrt(ft2)
+            ftx, fty, ftz = ftx * c, fty * c, ftz * c
+            sx, sy, sz = -ftx / kt, -fty / kt, -ftz / kt
+        fx += fn * nx_ + ftx
+        fy += fn * ny_ + fty
+        fz += fn * nz_ + ftz
+        tx += -R * (ny_ * ftz - nz_ * fty)
+        ty += -R * (nz_ * ftx - nx_ * ftz)
+        tz += -R * (nx_ * fty - ny_ * ftx)
+    return fx + fy + fz + tx + ty + tz
+
+
+@njit
+def _project_contacts(n, normal_x, normal_z, overlap, dt, k, eta, kt, etat, mu, R):
+    """The project's contact evaluation (dem3d.contact.contact_force) in the same loop and inputs."""
+    fx = fy = fz = tx = ty = tz = 0.0
+    sx = sy = sz = 0.0
+    for i in range(n):
+        j = i % normal_x.size
+        nx_, ny_, nz_ = normal_x[j], 0.0, normal_z[j]
+        delta = overlap[j]
+        vx, vy, vz, wy = 0.1, 0.0, -1e-3 * nx_, 100.0
+        cfx, cfy, cfz, ctx, cty, ctz, sx, sy, sz = contact.contact_force(
+            nx_, ny_, nz_, delta, False, vx, vy, vz, 0.0, wy, 0.0, vx, vy, vz, 0.0, wy, 0.0,
+            sx, sy, sz, R, k, eta, kt, etat, mu, 0, 0, dt)
+        fx += cfx
+        fy += cfy
+        fz += cfz
+        tx += ctx
+        ty += cty
+        tz += ctz
+    return fx + fy + fz + tx + ty + tz
+
+
+def contact_floor(params, R, repeat, n=5_000_000):
+    """ns per evaluation of the reference contact and of the project's, in the same run."""
+    m = params.density * 4 / 3 * math.pi * R**3
+    k, eta, kt, etat = dem3d.contact_constants(params, m)
+    dt = params.time_step
+    phi = 1e-6 * np.arange(1000)     # a ball rolling over the top of a grain: inputs precomputed
+    inputs = (np.sin(phi), np.cos(phi), 1e-7 * (1.0 + 0.5 * np.sin(7 * phi)))
+    _reference_contacts(10, *inputs, dt, k, eta, kt, params.mu, R)
+    _project_contacts(10, *inputs, dt, k, eta, kt, etat, params.mu, R)
+    t_ref, _ = best(lambda: _reference_contacts(n, *inputs, dt, k, eta, kt, params.mu, R), repeat)
+    t_proj, _ = best(lambda: _project_contacts(n, *inputs, dt, k, eta, kt, etat, params.mu, R), repeat)
+    return t_ref / n * 1e9, t_proj / n * 1e9
 
 
 def pocket_bed(r=0.5e-3):
@@ -51,19 +124,25 @@ def main():
     P = dem3d.Params()
     print(f"# dem3d speed, one thread, CPU time best of {args.repeat}; dt = {P.time_step:g} s")
 
+    ref, proj = contact_floor(P, R, args.repeat)
+    print(f"contact evaluation, reference (minimal, inlined): {ref:7.1f} ns")
+    print(f"contact evaluation, project (_contact_force):     {proj:7.1f} ns   ({proj / ref:.2f} x reference)")
+
     empty = beds.make_bed([], [], [], length=10.0, width=0.02)
     roll = lambda: dem3d.trace(empty, 2 * R, 2.0, [0.01, 0.01, R - 1e-9], [0, 0, 0], [0, 0, 0], P,
                                t_max=1.0, sample_dt=1.0, stop_rule=False)
     roll()
     t, ds = best(roll, args.repeat)
-    print(f"contact, rolling on the base (1 contact):      {t / ds.attrs['n_contact_steps'] * 1e9:7.1f} ns/step")
+    one = t / ds.attrs['n_contact_steps'] * 1e9
+    print(f"contact, rolling on the base (1 contact):      {one:7.1f} ns/step   ({one / ref:.2f} x reference)")
     pb = pocket_bed()
     h = math.sqrt((R + 0.5e-3) ** 2 - 4 * 0.5e-3**2 / 3)
     rest = lambda: dem3d.trace(pb, 2 * R, 1.0, [0.005, 0.005, 0.5e-3 + h], [0, 0, 0], [0, 0, 0], P,
                                t_max=1.0, sample_dt=1.0, stop_rule=False)
     rest()
     t, ds = best(rest, args.repeat)
-    print(f"contact, resting in a pocket (3 contacts):     {t / ds.attrs['n_contact_steps'] * 1e9:7.1f} ns/step")
+    three = t / ds.attrs['n_contact_steps'] * 1e9
+    print(f"contact, resting in a pocket (3 contacts):     {three:7.1f} ns/step   ({three / (3 * ref):.2f} x 3 references)")
 
     t0 = time.process_time()
     sand = beds.generate(args.length, 0.02, 0.20e-3, 0.25e-3, 0.8, 1)
