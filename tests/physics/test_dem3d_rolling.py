@@ -132,3 +132,18 @@ def test_rolling_off_reproduces_the_reference_bit_for_bit():
     assert sorted(got) == sorted(expected.files)
     for key in expected.files:
         np.testing.assert_array_equal(got[key], expected[key], err_msg=key)
+
+
+def test_static_hold_stops_early_at_the_same_place():
+    """The static hold ends a trapped ball's run early but leaves where and whether it stopped unchanged:
+    per ball the same fate, stop distances within 1 µm, and fewer steps."""
+    bed = beds.generate(0.3, 0.01, 0.20e-3, 0.25e-3, 0.8, seed=3)
+    runs = {}
+    for t_hold in (0.0, 0.005):
+        params = dem3d.Params(mu_roll=0.04, t_rest=0.1, t_hold=t_hold, t_max=5.0)
+        runs[t_hold] = dem3d.run_batch(bed, 4e-3, 2.0, 0.12, 8, 7, params, diagnostics=True)
+    full, quick = runs[0.0], runs[0.005]
+    np.testing.assert_array_equal(quick.status.values, full.status.values)
+    assert np.all(full.status.values == records.TRAPPED)
+    np.testing.assert_allclose(quick.stop_distance.values, full.stop_distance.values, rtol=0, atol=1e-6)
+    assert quick.n_steps.sum() < full.n_steps.sum()

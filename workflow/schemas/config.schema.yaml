@@ -71,6 +71,8 @@ properties:
           v_stop_cm_s: {$ref: "#/$defs/positive"}
           t_rest_s: {$ref: "#/$defs/positive"}
           t_max_s: {$ref: "#/$defs/positive"}
+          t_hold_s: {type: number, minimum: 0, default: 0.0,
+                     description: "with mu_roll > 0: a ball this long at rest on unmobilised springs is trapped (0 = off)"}
           g_m_s2: {type: number, minimum: 0, default: 9.81}
           density_kg_m3: {$ref: "#/$defs/positive", default: 7850}
           mu_roll: {type: number, minimum: 0, maximum: 1, default: 0.0,

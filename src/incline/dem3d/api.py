@@ -20,7 +20,16 @@ OVERLAP_MAX = 0.05   # an overlap beyond this fraction of R is a numerical failu
 
 
 def setup(bed, D, theta_deg, params, t_max, sample_every, stop_rule, jumps=True):
-    """The kernel's Setup and the bed's grid for one ball size and slope."""
+    """The kernel's Setup and the bed's grid for one ball size and slope.
+
+    The static hold (Params.t_hold, with rolling resistance on): a ball slower than v_stop whose
+    contacts stay the same and whose every tangential and rolling spring stays below its cap for
+    t_hold is trapped without waiting t_rest. It cannot take a slow roller for a trapped ball: a
+    spring below its cap moves elastically, |M| = k_r |Δφ| < μ_r lever F_n, so over the window the
+    ball has turned by less than 2 μ_r lever F_n / k_r = 2 δ_n / (2.25 μ_r lever) (~10⁻⁵ rad) and slid by
+    less than 2 μ F_n / k_t: it is held, not rolling. A rolling ball winds its spring to the cap
+    within that angle and stays there while it rolls.
+    """
     if not (isinstance(D, (int, float, np.floating)) and D > 0 and math.isfinite(D)):
         raise ValueError(f"dem3d: ball diameter D={D!r} must be a positive number (m)")
     if not math.isfinite(theta_deg):
@@ -50,7 +59,7 @@ def setup(bed, D, theta_deg, params, t_max, sample_every, stop_rule, jumps=True)
         overlap_max=OVERLAP_MAX, skin=skin, rmax=grid["rmax"], zgmax=grid["zgmax"],
         width=float(bed.attrs["width"]), x0=grid["x0"], cx=grid["cx"], cy=grid["cy"], nx=grid["nx"],
         ny=grid["ny"], list_cap=max(16, span * span * grid["occupancy"]),
-        v_stop=float(params.v_stop), t_rest=float(params.t_rest), n_max=int(math.floor(t_max / dt + 1e-9)),
+        v_stop=float(params.v_stop), t_rest=float(params.t_rest), t_hold=float(params.t_hold), n_max=int(math.floor(t_max / dt + 1e-9)),
         sample_every=int(sample_every), stop_rule=bool(stop_rule), jumps=bool(jumps),
     )
     return grid, s

@@ -25,7 +25,7 @@ Setup = collections.namedtuple("Setup", [
     "mu_roll", "kr0", "cr0", "lever",                          # rolling resistance
     "top", "sheet", "plane_length", "overlap_max",             # the walls and the strip
     "skin", "rmax", "zgmax", "width", "x0", "cx", "cy", "nx", "ny", "list_cap",   # the grid
-    "v_stop", "t_rest", "n_max", "sample_every", "stop_rule", "jumps",            # the run
+    "v_stop", "t_rest", "t_hold", "n_max", "sample_every", "stop_rule", "jumps",  # the run
 ])
 
 RESULT = np.dtype([
@@ -159,6 +159,9 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     clip = s.clip
     vstop2 = s.v_stop * s.v_stop
     rest_need = int(math.ceil(s.t_rest / dt - 1e-9))
+    # the static hold (api.setup says why it cannot catch a rolling ball); it needs the rolling cap
+    hold_need = int(math.ceil(s.t_hold / dt - 1e-9)) if (rolling and s.t_hold > 0.0) else 0
+    near = 1.0 - 1e-9    # a spring this close to its cap counts as at the cap
     lplane = s.plane_length
     omax = s.overlap_max * R
     nmax = s.n_max
@@ -217,6 +220,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     n_coll = 0
     step = 0
     rest = 0
+    held = 0
     air_steps = 0
     contact_steps = 0
     free_steps = 0
@@ -378,6 +382,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
         rtz = 0.0
         worst = 0.0
         t_now = step * dt
+        mobilised = nn != n_old    # a contact made or lost is no static hold
         for c in range(nn):
             pid = cid[c]
             is_new = True
@@ -420,6 +425,15 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
                 rtx += rmx
                 rty += rmy
                 rtz += rmz
+                if hold_need > 0 and not mobilised:
+                    mmax = mu_r * lever * fn
+                    ftx = cfx - fn * cnx[c]
+                    fty = cfy - fn * cny[c]
+                    ftz = cfz - fn * cnz[c]
+                    flim = mu * fn
+                    mobilised = (fn <= 0.0 or is_new
+                                 or mx * mx + my * my + mz * mz >= near * mmax * mmax
+                                 or ftx * ftx + fty * fty + ftz * ftz >= near * flim * flim)
                 tab_xi[new, c, 3] = mx
                 tab_xi[new, c, 4] = my
                 tab_xi[new, c, 5] = mz
@@ -508,11 +522,13 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
         if stop_rule:
             if vx * vx + vy * vy + vz * vz < vstop2:
                 rest += 1
-                if rest >= rest_need:
+                held = 0 if mobilised else held + 1
+                if rest >= rest_need or (hold_need > 0 and held >= hold_need):
                     status = ST_TRAPPED
                     break
             else:
                 rest = 0
+                held = 0
             if px > lplane:
                 status = ST_ESCAPED
                 break

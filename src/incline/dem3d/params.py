@@ -18,6 +18,8 @@ class Params:
     density: float = 7850.0      # ball density, kg m-3 (steel)
     v_stop: float = 1.0e-3       # a ball slower than this, m/s, ...
     t_rest: float = 0.05         # ... for this long, s, is trapped
+    t_hold: float = 0.0          # with mu_roll > 0: so slow and held by unmobilised springs this long, s,
+                                 # is trapped too (0 = off); see api.setup
     t_max: float = 20.0          # simulated time before a timeout, s
     plane_length: float | None = None   # escape beyond this x, m; None → the bed's length
     contact_law: str = "linear"  # "linear" spring-dashpot or "hertz" (F ∝ δ^3/2, dashpot ∝ δ^1/4 δ̇)
@@ -38,7 +40,7 @@ class Params:
             return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
         for field in ("e_n", "mu", "t_c", "g", "density", "v_stop", "t_rest", "t_max", "hertz_v_ref",
-                      "mu_roll", "roll_damping"):
+                      "mu_roll", "roll_damping", "t_hold"):
             need(real(field), field, "must be a finite number")
         need(0.0 < self.e_n <= 1.0, "e_n", "restitution must lie in (0, 1]")
         need(self.mu >= 0.0, "mu", "friction coefficient must be >= 0")
@@ -48,6 +50,7 @@ class Params:
         need(self.v_stop > 0.0, "v_stop", "must be > 0")
         need(self.t_rest > 0.0, "t_rest", "must be > 0")
         need(self.t_max > 0.0, "t_max", "must be > 0")
+        need(self.t_hold >= 0.0, "t_hold", "must be >= 0 (0 = off)")
         need(self.hertz_v_ref > 0.0, "hertz_v_ref", "must be > 0")
         need(0.0 <= self.mu_roll <= 1.0, "mu_roll", "rolling resistance coefficient must lie in [0, 1]")
         need(self.roll_lever in ROLL_LEVERS, "roll_lever", f"must be one of {', '.join(ROLL_LEVERS)}")
