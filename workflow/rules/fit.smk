@@ -60,7 +60,7 @@ rule scorecard:
         fits=sorted(set(scored_fits().values())),
         traces=[p for name in config["traces"] for p in trace_paths(name)],
         paper=PAPER_VALUES,
-        code=sources("scorecard", "fitfile", "launch", "constants"),
+        code=sources("scorecard", "fitfile", "launch", "constants", "config"),
     output:
         md=report("results/scorecard.md", caption="../report/scorecard.rst", category="Scorecard"),
         json="results/scorecard.json",

@@ -7,6 +7,8 @@ config's part the scorecard reads:
 (None: no configuration given, every setup row "not run"). A row "matches" when our setting equals the
 paper's (within TOLERANCES["setup_rel"]) and "departs" otherwise, with ours stated either way.
 """
+from incline.config import engine_settings
+
 from .rows import row
 from .tolerances import TOLERANCES
 
@@ -49,8 +51,8 @@ def _span(values):
 
 
 def _contact(setup, bed):
-    """The contact settings balls on `bed` get: the engine's, overridden by the bed's `contact:` mapping."""
-    return {**setup["engines"].get("dem3d", {}), **(setup["beds"].get(bed, {}).get("contact") or {})}
+    """The dem3d settings balls on `bed` get: the engine's, overridden by the bed's `contact:` mapping."""
+    return engine_settings(setup, "dem3d", bed)
 
 
 def _beds(campaigns, figs):
