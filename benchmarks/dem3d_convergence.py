@@ -1,10 +1,12 @@
 """dem3d: does the stop-distance distribution depend on t_c or dt? (issue 3, DESIGN §4)
 
 Run:  python benchmarks/dem3d_convergence.py [--balls 200] [--theta 2.0] [--D 2e-3] [--Xi 0.002]
-                                            [--radii-mm 0.20 0.25] [--jitter-mm 0]
+                                            [--radii-mm 0.20 0.25] [--jitter-mm 0] [--t-c 5e-5]
+                                            [--mu-roll 0] [--e-n 0.6] [--t-hold 0]
 Three batches at one reference point on a sand bed (beds.generate: r 0.20–0.25 mm by default, fraction
-0.8, 0.3 m × 0.02 m, seed 1; the config's calibrated bed is --radii-mm 0.125 0.325 --jitter-mm 0.125): the default (t_c = 5e-5 s, dt = t_c/50), t_c halved (dt = t_c/50 with it),
-and dt halved (t_c kept). Each batch draws its launch positions from its own seed, so the samples are
+0.8, 0.3 m × 0.02 m, seed 1): the candidate t_c (dt = t_c/50), t_c halved (dt = t_c/50 with it), and dt
+halved (t_c kept). The largest t_c whose results cannot be told from t_c/2 at a campaign's ball count
+is the one to use: each halving of t_c doubles the steps per ball. Each batch draws its launch positions from its own seed, so the samples are
 independent, as the two-sample Kolmogorov–Smirnov and Anderson–Darling tests assume. Escaped balls
 are censored at the plane's end in every batch alike, which leaves both tests valid.
 A p-value above 0.05 says the change is invisible at this sample size.
@@ -27,34 +29,40 @@ def main():
     ap.add_argument("--Xi", type=float, default=0.002)
     ap.add_argument("--radii-mm", type=float, nargs=2, default=(0.20, 0.25))
     ap.add_argument("--jitter-mm", type=float, default=0.0)
+    ap.add_argument("--t-c", type=float, default=5e-5)
+    ap.add_argument("--mu-roll", type=float, default=0.0)
+    ap.add_argument("--e-n", type=float, default=0.6)
+    ap.add_argument("--t-hold", type=float, default=0.0)
     args = ap.parse_args()
     r_min, r_max = (r / 1000 for r in args.radii_mm)
     bed = beds.generate(0.3, 0.02, r_min, r_max, 0.8, 1, height_jitter=args.jitter_mm / 1000)
     V = launch.speed_from_runup(args.Xi, args.theta)
-    base = dem3d.Params(t_max=20.0)
+    physics = dict(t_max=20.0, mu_roll=args.mu_roll, e_n=args.e_n, t_hold=args.t_hold)
+    base = dem3d.Params(t_c=args.t_c, **physics)
     variants = {
-        "default (t_c=5e-5, dt=t_c/50)": base,
-        "t_c halved (2.5e-5, dt=t_c/50)": dem3d.Params(t_c=base.t_c / 2, t_max=20.0),
-        "dt halved (t_c=5e-5, dt=t_c/100)": dem3d.Params(dt=base.time_step / 2, t_max=20.0),
+        f"candidate (t_c={base.t_c:g}, dt=t_c/50)": base,
+        f"t_c halved ({base.t_c / 2:g}, dt=t_c/50)": dem3d.Params(t_c=base.t_c / 2, **physics),
+        f"dt halved (t_c={base.t_c:g}, dt=t_c/100)": dem3d.Params(t_c=base.t_c, dt=base.time_step / 2, **physics),
     }
     print(f"# D={args.D * 1e3:g} mm, theta={args.theta:g} deg, X_i={args.Xi * 100:g} cm, "
-          f"V_i={V * 100:.2f} cm/s, {args.balls} balls per batch, sand bed {bed.sizes['grain']} grains")
+          f"V_i={V * 100:.2f} cm/s, {args.balls} balls per batch, sand bed {bed.sizes['grain']} grains, "
+          f"mu_roll={args.mu_roll:g}, e_n={args.e_n:g}")
     samples = {}
     for i, (name, params) in enumerate(variants.items()):
-        t0 = time.time()
+        t0 = time.process_time()
         ds = dem3d.run_batch(bed, args.D, args.theta, V, args.balls, np.random.SeedSequence(100 + i), params)
         L = ds.stop_distance.values
         fates = np.bincount(ds.status.values, minlength=4).tolist()
         samples[name] = L
         print(f"{name:34s} median L {np.median(L) * 100:6.2f} cm, mean {np.mean(L) * 100:6.2f} cm, "
-              f"sd {np.std(L) * 100:5.2f} cm, trapped/escaped/timeout/error {fates}, {time.time() - t0:.0f} s wall")
+              f"sd {np.std(L) * 100:5.2f} cm, trapped/escaped/timeout/error {fates}, {time.process_time() - t0:.0f} CPU-s")
     ref = samples[next(iter(variants))]
     for name in list(variants)[1:]:
         ks = stats.ks_2samp(ref, samples[name])
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")     # the capped p-value is reported as capped below
             ad = stats.anderson_ksamp([ref, samples[name]], variant="midrank")
-        print(f"default vs {name:34s} KS D={ks.statistic:.3f} p={ks.pvalue:.3f};  "
+        print(f"candidate vs {name:34s} KS D={ks.statistic:.3f} p={ks.pvalue:.3f};  "
               f"AD stat={ad.statistic:.3f} p~{ad.pvalue:.3f} (capped to [0.001, 0.25])")
 
 
