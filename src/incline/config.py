@@ -1,12 +1,17 @@
 """The pipeline's config, read as plain dicts: checks the schema cannot express, and the grid.
 
-Public: ConfigError, check, fmt, campaign_points, trace_points, batch_size, batch_count, engine_settings.
+Public: ConfigError, check, fmt, campaign_points, trace_points, batch_size, batch_count, bed_geometry,
+engine_settings.
 Points are tuples of canonical strings (D in mm, θ in degrees, X_i in cm), exactly as they appear
 in result paths, so the Snakemake rules and the library agree on every file name.
 """
 import math
 
 from incline.launch import runup_from_speed
+
+# the contact properties a bed may set for each engine (beds.<name>.contact)
+ENGINE_CONTACT_KEYS = {"dem3d": ("e_n", "mu", "mu_roll", "roll_lever"), "bds2d": ("e_n", "mu")}
+
 
 class ConfigError(ValueError):
     """A config value the pipeline cannot run with; the message names the key."""
@@ -30,6 +35,12 @@ def check(config):
             raise ConfigError(f"beds.{name}.width_cm = {bed['width_cm']} is narrower than two grains")
     for section in ("campaigns", "traces"):
         for name, entry in config[section].items():
+            unknown = sorted(set(config["beds"].get(entry["bed"], {}).get("contact", {}))
+                             - set(ENGINE_CONTACT_KEYS.get(entry["engine"], ())))
+            if unknown:
+                raise ConfigError(f"beds.{entry['bed']}.contact.{unknown[0]} is not a contact property of "
+                                  f"{entry['engine']} (used by {section}.{name}); it has: "
+                                  f"{', '.join(ENGINE_CONTACT_KEYS.get(entry['engine'], ()))}")
             if entry["engine"] not in config["engines"]:
                 raise ConfigError(f"{section}.{name}.engine = {entry['engine']!r} is not a configured engine"
                                   f" (have: {', '.join(config['engines'])})")
@@ -76,9 +87,20 @@ def batch_size(config, engine):
     return config["engines"][engine].get("batch_size", config["batch_size"])
 
 
-def engine_settings(config, engine):
-    """An engine's physics settings: its config slice without the batch size."""
-    return {key: value for key, value in config["engines"][engine].items() if key != "batch_size"}
+def bed_geometry(config, name):
+    """A bed's generator settings: its config slice without its contact properties, so that a contact
+    edit reruns the simulations on the bed but not the bed itself."""
+    return {key: value for key, value in config["beds"][name].items() if key != "contact"}
+
+
+def engine_settings(config, engine, bed=None):
+    """An engine's physics settings for balls on `bed`: its config slice without the batch size, with
+    the bed's own contact properties (`beds.<bed>.contact`) overriding the engine's: the glued sand and
+    the MD's plane of 1 mm grains are different materials."""
+    settings = {key: value for key, value in config["engines"][engine].items() if key != "batch_size"}
+    if bed is not None:
+        settings.update(config["beds"][bed].get("contact", {}))
+    return settings
 
 
 def batch_count(n_balls, batch_size):

@@ -42,6 +42,15 @@ properties:
         second_layer_fraction: {type: number, minimum: 0, maximum: 0.3, default: 0.0,
                                 description: "projected area share of grains resting in pockets of the base layer"}
         seed: {type: integer, minimum: 0}
+        contact:
+          type: object
+          additionalProperties: false
+          description: "this bed's material: overrides engines.<engine> for balls on it"
+          properties:
+            e_n: {type: number, exclusiveMinimum: 0, maximum: 1}
+            mu: {type: number, minimum: 0}
+            mu_roll: {type: number, minimum: 0, maximum: 1}
+            roll_lever: {enum: [ball, reduced]}
 
   engines:
     type: object
@@ -64,6 +73,12 @@ properties:
           t_max_s: {$ref: "#/$defs/positive"}
           g_m_s2: {type: number, minimum: 0, default: 9.81}
           density_kg_m3: {$ref: "#/$defs/positive", default: 7850}
+          mu_roll: {type: number, minimum: 0, maximum: 1, default: 0.0,
+                    description: "EPSD rolling resistance: torque cap mu_roll * lever * F_n; 0 = off"}
+          roll_lever: {enum: [ball, reduced], default: ball,
+                       description: "lever arm: the ball's radius R, or the pair's reduced radius R r/(R + r)"}
+          roll_damping: {type: number, minimum: 0, maximum: 1, default: 0.3,
+                         description: "damping ratio of the rolling spring below its cap"}
           batch_size: {type: integer, minimum: 1, description: "balls per batch file for this engine"}
       bds2d:
         type: object
