@@ -17,7 +17,8 @@ from incline import fit, provenance, scorecard, tables
 def fit_settings(settings):
     """fit.fit_campaign's settings, in SI, from the config's `fit` slice."""
     L0 = settings.get("L0_mm", "auto")
-    return {"L0": L0 if L0 == "auto" else L0 / 1000, "n_boot": settings["n_boot"], "seed": settings["seed"]}
+    return {"L0": L0 if L0 == "auto" else L0 / 1000, "n_boot": settings["n_boot"], "seed": settings["seed"],
+            "phenom_V_min": settings.get("phenom_V_min", "free")}
 
 
 def write_text(path, text):

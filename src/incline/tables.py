@@ -10,6 +10,12 @@ import math
 import numpy as np
 
 D_MATCH_MM = 0.05  # our D and the paper's D are the same row when closer than this
+# fit's V_min_flag (0 non-negative, 1 negative, 2 held at 0) as the csv word, the table mark and its note
+FLAG_WORDS = {0: "", 1: "negative", 2: "held_at_zero"}
+FLAG_MARKS = {0: "", 1: " †", 2: " ‡"}
+FLAG_NOTES = {1: "†: V_min < 0, an offset of L̃ as V → 0 (about D travelled before settling) that the free "
+                 "viscous line absorbs; it is no trapping speed (fit.phenomenological).",
+              2: "‡: V_min held at its bound 0; the free fit gave a negative value (fit.phenomenological)."}
 
 
 def _num(x, digits=3):
@@ -36,6 +42,7 @@ def _rows(fit_ds, paper_rows):
                 rec[p] = float(fit_ds[p].values[i]) * scale
                 rec[p + "_lo"] = float(fit_ds[p + "_ci_low"].values[i]) * scale
                 rec[p + "_hi"] = float(fit_ds[p + "_ci_high"].values[i]) * scale
+            rec["V_min_flag"] = int(fit_ds["V_min_flag"].values[i]) if "V_min_flag" in fit_ds else 0
             ours[float(D) * 1e3] = rec
     rows, used = [], set()
     for pr in paper_rows:
@@ -64,14 +71,14 @@ def table1(fit_ds, paper_rows, paper_a=0.03):
     w = csv.writer(buf, lineterminator="\n")
     header = ["D_mm", "K_paper_m_s2", "K_m_s2", "K_ci_low", "K_ci_high", "V_l_paper_cm_s", "V_l_cm_s",
               "V_l_ci_low", "V_l_ci_high", "a_per_s", "a_ci_low", "a_ci_high", "V_min_cm_s", "V_min_ci_low",
-              "V_min_ci_high", "status"]
+              "V_min_ci_high", "status", "V_min_flag"]
     w.writerow(header)
     for r in rows:
         g = lambda k: r.get(k, nan)
         w.writerow([_num(r["D_mm"]), _num(r["K_paper"]), _num(g("K")), _num(g("K_lo")), _num(g("K_hi")),
                     _num(r["V_l_paper"]), _num(g("V_l")), _num(g("V_l_lo")), _num(g("V_l_hi")),
                     _num(g("a")), _num(g("a_lo")), _num(g("a_hi")), _num(g("V_min")), _num(g("V_min_lo")),
-                    _num(g("V_min_hi")), "run" if r["run"] else "not run"])
+                    _num(g("V_min_hi")), "run" if r["run"] else "not run", FLAG_WORDS[r.get("V_min_flag", 0)]])
 
     note = (f"θ = 2°. Ours: 95% bootstrap CIs in brackets. The paper takes a = {paper_a} s⁻¹ and "
             "V_min ≈ 0 from D = 10.3 mm for every D; its a contradicts its own distances: with V_l = "
@@ -84,12 +91,15 @@ def table1(fit_ds, paper_rows, paper_a=0.03):
             ours = ["not run"] * 4
         else:
             ours = [_with_ci(g(p), g(p + "_lo"), g(p + "_hi")) for p in ("K", "V_l", "a", "V_min")]
+            ours[3] += FLAG_MARKS[r.get("V_min_flag", 0)]
         cells.append([_num(r["D_mm"]), _num(r["K_paper"]) or "—", ours[0], _num(r["V_l_paper"]) or "—",
                       ours[1], ours[2], ours[3]])
     md_head = ["D (mm)", "K paper (m/s²)", "K ours (m/s²)", "V_l paper (cm/s)", "V_l ours (cm/s)",
                "a ours (s⁻¹)", "V_min ours (cm/s)"]
     md = ["| " + " | ".join(md_head) + " |", "|" + "---|" * len(md_head)]
     md += ["| " + " | ".join(c) + " |" for c in cells]
+    flag_note = " ".join(FLAG_NOTES[f] for f in sorted({r.get("V_min_flag", 0) for r in rows} - {0}))
+    note = f"{note} {flag_note}".strip()
     md += ["", note, ""]
 
     tex_head = [r"$D$ (mm)", r"$K$ paper (m\,s$^{-2}$)", r"$K$ ours", r"$V_l$ paper (cm\,s$^{-1}$)",
@@ -97,6 +107,7 @@ def table1(fit_ds, paper_rows, paper_a=0.03):
     tex = [r"\begin{tabular}{l" + "c" * (len(tex_head) - 1) + "}", r"\hline",
            " & ".join(tex_head) + r" \\", r"\hline"]
     for c in cells:
-        tex.append(" & ".join(x.replace("—", "--") for x in c) + r" \\")
+        tex.append(" & ".join(x.replace("—", "--").replace("†", r"$^\dagger$").replace("‡", r"$^\ddagger$")
+                              for x in c) + r" \\")
     tex += [r"\hline", r"\end{tabular}", "% " + note.replace("≈", "~").replace("−", "-"), ""]
     return {"csv": buf.getvalue(), "md": "\n".join(md), "tex": "\n".join(tex)}

@@ -19,7 +19,7 @@ SCHEMA = {  # docs/data_model.md "Fit": variable -> dims
         "alpha_a_exp", "L_star_amplitude")},
     **{v: ("D",) for v in (
         "K", "V_l", "a", "V_min", "K_ci_low", "K_ci_high", "V_l_ci_low", "V_l_ci_high", "a_ci_low",
-        "a_ci_high", "V_min_ci_low", "V_min_ci_high", "K_linear_from")},
+        "a_ci_high", "V_min_ci_low", "V_min_ci_high", "K_linear_from", "V_min_free", "V_min_flag")},
 }
 
 
@@ -110,3 +110,33 @@ def test_shared_viscous_parameters(cube):
     assert float(ds["a"][0]) == pytest.approx(float(ds["a"][-1]))
     assert (ds["phenom_viscous_from"] == ds["D"][-1]).all()
     assert np.allclose(ds["K"], PHENOM["K"], rtol=0.15)
+
+
+SLOW = {"K": 0.5, "V_l": 0.2, "a": 2.0, "V_min": 0.005}   # big-ball values: a slow ball barely moves
+OFFSET = 0.01  # m, as far as a slow ball travels before it settles
+
+
+@pytest.fixture(scope="module")
+def offset_cube():
+    """At 2°, L̃ of the model plus a constant offset, so that the free viscous line's V_min is negative."""
+    V = np.linspace(0.06, 0.5, 10)
+    Xis = V**2 / (10 / 7 * 9.81 * np.sin(np.radians(2.0)))
+    return make_cube([0.003], [2.0], Xis, lambda D, t, x: 120,
+                     lambda D, t, x, V, n, rng: (fit.model_L(V, **SLOW) + OFFSET) * (1 + 0.03 * rng.standard_normal(n)),
+                     L_plane=0.6)
+
+
+def test_negative_V_min_is_flagged(offset_cube, fitted):
+    ds = fit.fit_campaign(offset_cube, {"n_boot": 50, "phenom_viscous": "per_D"})
+    assert float(ds["V_min"][0]) < 0 and int(ds["V_min_flag"][0]) == 1
+    assert ds["V_min_flag"].attrs["flag_meanings"].split()[1] == "negative_offset_of_L_mean"
+    assert "not a trapping speed" in ds.attrs["reason_K"]
+    assert (fitted["V_min_flag"].values == 0).all() and (fitted["V_min"].values > 0).all()
+
+
+def test_bounded_V_min_setting(offset_cube):
+    ds = fit.fit_campaign(offset_cube, {"n_boot": 50, "phenom_viscous": "per_D", "phenom_V_min": "bounded"})
+    assert float(ds["V_min"][0]) == 0.0 and int(ds["V_min_flag"][0]) == 2
+    assert float(ds["V_min_free"][0]) < 0 and "held at its bound 0" in ds.attrs["reason_K"]
+    with pytest.raises(ValueError, match="phenom_V_min"):
+        fit.fit_campaign(offset_cube, {"phenom_V_min": "clipped"})

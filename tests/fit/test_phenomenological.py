@@ -81,3 +81,57 @@ def test_fixed_viscous_parameters_as_in_the_paper():
     r = fit.phenomenological(V_hi, L, se, n_boot=200, a=TRUTH["a"], V_min=TRUTH["V_min"])
     assert r.K == pytest.approx(TRUTH["K"], rel=0.05) and r.V_l == pytest.approx(TRUTH["V_l"], rel=0.05)
     assert r.a == TRUTH["a"] and np.isnan(r.a_ci[0]) and r.n_curved == 0
+
+
+def test_K_is_read_from_the_linear_part_alone():
+    """K = 1/(2 × slope) of the weighted V² line through the linear points only, as the paper extracts it:
+    refitting those points alone gives the same K and intercept to rounding."""
+    L, se = draw(4)
+    r = fit.phenomenological(V, L, se, n_boot=50)
+    lin = V >= r.linear_from
+    assert lin.sum() == r.n_linear
+    slope, j = np.polyfit(V[lin] ** 2, L[lin], 1, w=1 / se[lin])
+    assert r.K == pytest.approx(1 / (2 * slope), rel=1e-9) and r.j == pytest.approx(j, rel=1e-9)
+
+
+# Table I's big-ball values: a slow ball keeps about a diameter of L̃ as V → 0 (it travels before it settles)
+SLOW = {"K": 0.5, "V_l": 0.2, "a": 2.0, "V_min": 0.005}
+OFFSET = 0.01   # m
+
+
+def draw_offset(seed):
+    L = fit.model_L(V, **SLOW) + OFFSET
+    se = NOISE * L
+    return L + se * np.random.default_rng(seed).standard_normal(V.size), se
+
+
+def test_negative_V_min_is_flagged_not_hidden():
+    """An offset of L̃ makes the free viscous line's V_min negative; the fit flags it and keeps a, V_l right."""
+    L, se = draw_offset(5)
+    r = fit.phenomenological(V, L, se, n_boot=100)
+    assert r.V_min == pytest.approx(SLOW["V_min"] - SLOW["a"] * OFFSET, abs=0.003)
+    assert r.V_min < 0 and r.V_min_negative and not r.V_min_at_bound and r.V_min_free == r.V_min
+    assert r.V_l == pytest.approx(SLOW["V_l"], rel=0.05) and r.K == pytest.approx(SLOW["K"], rel=0.05)
+    clean = fit.phenomenological(V, *draw(5), n_boot=100)
+    assert clean.V_min > 0 and not clean.V_min_negative
+
+
+def test_bounded_V_min_holds_zero_and_says_so():
+    """V_min_bound=True: where the free V_min < 0 the viscous line goes through the origin (V_min = 0 in the
+    estimate and every replicate), the row is flagged, and the free value is kept."""
+    L, se = draw_offset(5)
+    free = fit.phenomenological(V, L, se, n_boot=100)
+    r = fit.phenomenological(V, L, se, n_boot=100, V_min_bound=True)
+    assert r.V_min == 0.0 and r.V_min_at_bound and not r.V_min_negative
+    assert r.V_min_free < 0 and r.V_min_ci[0] >= 0.0
+    k = r.n_curved
+    a = np.sum(V[:k] ** 2 / se[:k] ** 2) / np.sum(V[:k] * L[:k] / se[:k] ** 2)
+    assert r.a == pytest.approx(a, rel=1e-9)   # the weighted line L̃ = V/a through the origin
+    assert abs(r.a - SLOW["a"]) > abs(free.a - SLOW["a"])   # the offset goes into a
+
+
+def test_bounded_V_min_is_inactive_when_the_free_fit_is_positive():
+    L, se = draw(6)
+    free = fit.phenomenological(V, L, se, n_boot=50, seed=1)
+    bounded = fit.phenomenological(V, L, se, n_boot=50, seed=1, V_min_bound=True)
+    assert free.V_min > 0 and bounded == free

@@ -46,6 +46,19 @@ def test_table1_beside_the_paper():
     assert "690 cm" in out["md"] and r"\begin{tabular}" in out["tex"]
 
 
+def test_table1_flags_a_negative_V_min():
+    """A V_min < 0 (fit's V_min_flag 1) is marked in every format, never shown bare."""
+    ds = table1_fit()
+    ds["V_min"][-1] = -0.04
+    ds["V_min_flag"] = ("D", np.array([0] * (ds.sizes["D"] - 1) + [1], dtype=np.int8))
+    out = tables.table1(ds, ROWS)
+    rows = list(csv.DictReader(io.StringIO(out["csv"])))
+    assert [r["V_min_flag"] for r in rows] == [""] * (len(ROWS) - 1) + ["negative"]
+    last = out["md"].splitlines()[len(ROWS) + 1]
+    assert last.rstrip(" |").endswith("†") and "†: V_min < 0" in out["md"]
+    assert r"$^\dagger$" in out["tex"]
+
+
 def test_table1_not_run():
     out = tables.table1(None, ROWS)
     assert out["md"].count("not run") == 4 * len(ROWS)

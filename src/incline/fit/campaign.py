@@ -24,6 +24,8 @@ DEFAULTS = {
     "phenom_theta_tol": 0.25,  # degree: how far the nearest θ may be from phenom_theta
     "phenom_viscous": "auto",  # a, V_min: "per_D", "shared" (from the largest D with a physical fit,
                                # the paper's procedure) or "auto" (per D, shared where per D fails)
+    "phenom_V_min": "free",  # "free" (a V_min < 0 is flagged) or "bounded" (held at V_min >= 0), see
+                             # fit.phenomenological
     "theta_T_ci": "balls",   # "balls" (α bootstrap replicates) or "parametric" (α ± SE)
     "trapped_A": TRAPPED_A,  # regime thresholds, see regimes.classify_regime
     "airborne_C": AIRBORNE_C,
@@ -71,6 +73,7 @@ _UNITS = {
     "V_l": ("m s-1", "crossover speed between constant and viscous friction"),
     "a": ("s-1", "viscous friction coefficient below V_l"),
     "V_min": ("m s-1", "trapping speed"),
+    "V_min_free": ("m s-1", "V_min of the unconstrained viscous line (NaN where a, V_min were held)"),
     "K_linear_from": ("m s-1", "lowest launch speed of the linear range of L_mean vs V_i^2"),
     "phenom_j": ("m", "intercept j of the linear part of L_mean vs V_i^2"),
     "phenom_theta": ("degree", "theta of the phenomenological fit"),
@@ -79,6 +82,15 @@ _UNITS = {
 for _p in ("K", "V_l", "a", "V_min"):
     _UNITS[f"{_p}_ci_low"] = (_UNITS[_p][0], f"{_p}, 2.5% bootstrap percentile")
     _UNITS[f"{_p}_ci_high"] = (_UNITS[_p][0], f"{_p}, 97.5% bootstrap percentile")
+
+
+V_MIN_OK, V_MIN_NEGATIVE, V_MIN_AT_BOUND = 0, 1, 2
+V_MIN_FLAG_ATTRS = {
+    "long_name": "sign of the fitted V_min",
+    "flag_values": np.array([V_MIN_OK, V_MIN_NEGATIVE, V_MIN_AT_BOUND], dtype=np.int8),
+    "flag_meanings": "non_negative negative_offset_of_L_mean held_at_zero",
+    "units": "1",
+}
 
 
 def _point_seed(seed, key):
@@ -235,8 +247,8 @@ def _across_theta(ds, s, boots, reasons):
 
 
 def _physical(ph):
-    # V_min's sign is not tested: a constant offset of L̃ (the ~D travelled before any trapping)
-    # shifts V_min below zero without making the viscous branch any less real
+    # V_min's sign is not tested (it is flagged instead): a constant offset of L̃ (the ~D travelled
+    # before any trapping) shifts V_min below zero without making the viscous branch any less real
     return bool(ph.K > 0 and ph.a > 0 and np.isfinite(ph.V_l))
 
 
@@ -250,12 +262,17 @@ def _across_speed(ds, s, reasons):
         res[f"{n}_ci_high"] = np.full(Ds.size, np.nan)
     res["K_linear_from"] = np.full(Ds.size, np.nan)
     res["phenom_j"] = np.full(Ds.size, np.nan)
+    res["V_min_free"] = np.full(Ds.size, np.nan)
+    flag = np.zeros(Ds.size, dtype=np.int8)
     reasons["K"] = []
     t = int(np.argmin(np.abs(thetas - float(s["phenom_theta"])))) if thetas.size > 1 else 0
     theta_used = float(thetas[t])
     mode = s["phenom_viscous"]
     if mode not in ("auto", "per_D", "shared"):
         raise ValueError(f"phenom_viscous must be 'auto', 'per_D' or 'shared', got {mode!r}")
+    if s["phenom_V_min"] not in ("free", "bounded"):
+        raise ValueError(f"phenom_V_min must be 'free' or 'bounded', got {s['phenom_V_min']!r}")
+    bounded = s["phenom_V_min"] == "bounded"
     res["phenom_viscous_from"] = np.full(Ds.size, np.nan)
     n_boot = max(int(s["n_boot"]), 200)
     fits, notes = {}, {}
@@ -269,7 +286,8 @@ def _across_speed(ds, s, reasons):
             notes[i] = f"{where}: no θ within {s['phenom_theta_tol']}° of {s['phenom_theta']}°"
             continue
         args = (ds["V_i"].values[i, t], ds["L_mean"].values[i, t], ds["L_mean_se"].values[i, t])
-        fits[i] = (args, phenomenological(*args, n_boot=n_boot, seed=_point_seed(s["seed"], (i, 1 << 21))))
+        fits[i] = (args, phenomenological(*args, n_boot=n_boot, seed=_point_seed(s["seed"], (i, 1 << 21)),
+                                          V_min_bound=bounded))
         res["phenom_viscous_from"][i] = D
     physical = [i for i, (_, ph) in fits.items() if _physical(ph)]
     if mode != "per_D" and physical:
@@ -292,7 +310,15 @@ def _across_speed(ds, s, reasons):
         res["K_linear_from"][i], res["phenom_j"][i] = ph.linear_from, ph.j
         if ph.reason and i not in notes:
             notes[i] = f"{_label(D=Ds[i])}: {ph.reason}"
+        res["V_min_free"][i] = ph.V_min_free
+        if ph.V_min_negative or ph.V_min_at_bound:
+            flag[i] = V_MIN_NEGATIVE if ph.V_min_negative else V_MIN_AT_BOUND
+            what = (f"V_min = {100 * ph.V_min:.3g} cm/s < 0: an offset of L_mean as V -> 0, not a trapping speed"
+                    if ph.V_min_negative else
+                    f"V_min held at its bound 0 (the free fit gave {100 * ph.V_min_free:.3g} cm/s)")
+            notes[i] = "; ".join(filter(None, [notes.get(i), f"{_label(D=Ds[i])}: {what}"]))
     reasons["K"] = [notes[i] for i in sorted(notes)]
     for n, arr in res.items():
         ds[n] = (("D",), arr)
+    ds["V_min_flag"] = (("D",), flag, dict(V_MIN_FLAG_ATTRS))
     ds["phenom_theta"] = ((), theta_used)
