@@ -142,3 +142,54 @@ figures:
   fig11: {traces: md_runs}
   fig12: {traces: md_runs}
   table1: {campaign: speed_means}
+
+# The calibration: `snakemake --cores 2 calibrate` (a separate target, not part of the default run) scores
+# every candidate below by one protocol and writes results/calibration/ (points.nc, loss.png, best.yaml).
+# Everything here is fixed before the search runs (docs/calibration.md); the chosen values are copied into
+# beds/engines above by hand, with a comment naming the run.
+calibration:
+  bed: sand              # every condition runs on this bed, edited by each candidate
+  seed: 19980502         # the balls' draws: the same for every candidate (common random numbers)
+  n_boot: 100            # bootstrap replicates of alpha per condition (theta_T's CI; not in the loss)
+  missing_penalty: 100   # the term of a metric that cannot be measured (a 10-sigma miss); such a point
+                         # also ranks below every point that measures all three
+  roughness:             # named overrides of the bed's geometry
+    wave1: {r_min_mm: 0.125, r_max_mm: 0.325, height_jitter_mm: 0.125}   # the bed calibrated without rolling resistance
+    paper: {r_min_mm: 0.20, r_max_mm: 0.25, height_jitter_mm: 0.0}      # the paper's grain radii
+  searches:              # each a factorial grid: roughness variant x every combination of the paths' values
+    ball_lever:          # EPSD rolling resistance with the ball's radius as lever: holds iff tan(theta) < mu_roll
+      roughness: [wave1, paper]
+      grid:
+        beds.sand.contact.roll_lever: [ball]
+        beds.sand.contact.mu_roll: [0.025, 0.03, 0.035, 0.04, 0.045]
+        beds.sand.contact.e_n: [0.6, 0.3]
+    reduced_lever:       # LIGGGHTS's lever R r/(R + r): mu_roll scaled by (R + r)/r = 23.9 (10.3 mm ball, r 0.225 mm),
+      roughness: [paper] # so the big ball feels 0.03-0.04 as above; a 2 mm ball then feels 0.13-0.18
+      grid:
+        beds.sand.contact.roll_lever: [reduced]
+        beds.sand.contact.mu_roll: [0.72, 0.84, 0.96]
+        beds.sand.contact.e_n: [0.6]
+  metrics:               # the loss: sum of ((ours - target)/sigma)^2 over these three targets only
+    theta_T:             # theta_T(2 mm): zero of alpha = b - a' sin(theta), alpha by censored MLE (as Fig. 2's fit)
+      target_deg: 4.6
+      sigma_deg: 0.3
+      D_mm: 2
+      theta_deg: [3, 3.5, 4, 4.5, 5, 5.5]
+      Xi_cm: 0.2
+      n_balls: 32
+    theta_AB:            # theta_AB(10.3 mm): where the fraction trapped within the strip falls through 0.5
+      target_deg: 2.5
+      sigma_deg: 0.25
+      D_mm: 10.3
+      theta_deg: [2, 2.25, 2.5, 2.75, 3]
+      Xi_cm: 4.5
+      n_balls: 24
+      level: 0.5
+    K:                   # K(10.3 mm) = (V2^2 - V1^2) / 2 (L2 - L1), the paper's extraction; scored on ln K
+      target_m_s2: 0.5
+      sigma_factor: 1.5
+      D_mm: 10.3
+      theta_deg: 2
+      Xi_cm: [4.5, 16.5]
+      n_balls: 24
+      min_trapped_fraction: 0.9

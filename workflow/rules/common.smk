@@ -5,6 +5,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from incline import config as grid
+from incline.calibration import check as check_calibration
 
 try:
     validate(config, "../schemas/config.schema.yaml")
@@ -15,6 +16,7 @@ except WorkflowError as error:
     raise WorkflowError(f"config error at {cause.json_path.replace('$.', '', 1)}: {cause.message}") from None
 try:
     grid.check(config)
+    check_calibration(config, validate=lambda c: validate(c, "../schemas/config.schema.yaml", set_default=False))
 except grid.ConfigError as error:
     raise WorkflowError(f"config error: {error}") from None
 

@@ -133,6 +133,8 @@ properties:
     required: [n_boot, seed]
     properties:
       L0_mm: {oneOf: [{type: number, minimum: 0}, {const: auto}], default: auto}
+      phenom_V_min: {enum: [free, bounded], default: free,
+                     description: "Table I's V_min: free (a negative one is flagged) or held at >= 0"}
       n_boot: {type: integer, minimum: 0}
       seed: {type: integer, minimum: 0}
 
@@ -147,3 +149,101 @@ properties:
         campaign: {type: string}
         traces: {type: string}
         bins: {type: integer, minimum: 2}
+
+  calibration:
+    type: object
+    additionalProperties: false
+    description: >
+      The calibration stage (`snakemake calibrate`, not part of the default run): the parameters searched,
+      the targets and their scales, the loss and the measurement protocol, all fixed before the search.
+    required: [bed, seed, missing_penalty, searches, metrics]
+    properties:
+      bed: {type: string, description: "the bed every condition runs on; roughness variants edit its geometry"}
+      seed: {type: integer, minimum: 0, description: "the balls' draws, the same for every candidate"}
+      n_boot: {type: integer, minimum: 0, default: 100, description: "bootstrap replicates of alpha (CI of theta_T)"}
+      missing_penalty: {$ref: "#/$defs/positive", description: "loss term of a metric that cannot be measured"}
+      roughness:
+        type: object
+        propertyNames: {$ref: "#/$defs/name"}
+        description: "named overrides of beds.<bed>: the grains' geometry"
+        additionalProperties:
+          type: object
+          minProperties: 1
+          additionalProperties: false
+          properties:
+            length_cm: {$ref: "#/$defs/positive"}
+            width_cm: {$ref: "#/$defs/positive"}
+            r_min_mm: {$ref: "#/$defs/positive"}
+            r_max_mm: {$ref: "#/$defs/positive"}
+            fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.84}
+            height_jitter_mm: {type: number, minimum: 0}
+            second_layer_fraction: {type: number, minimum: 0, maximum: 0.3}
+            seed: {type: integer, minimum: 0}
+      searches:
+        type: object
+        minProperties: 1
+        propertyNames: {$ref: "#/$defs/name"}
+        description: "factorial grids: every roughness variant × every combination of the paths' values"
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [grid]
+          properties:
+            roughness:
+              type: array
+              minItems: 1
+              uniqueItems: true
+              items: {type: string}
+            grid:
+              type: object
+              minProperties: 1
+              propertyNames: {pattern: "^[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)+$"}
+              description: "dotted config path -> the values searched"
+              additionalProperties:
+                type: array
+                minItems: 1
+                uniqueItems: true
+                items: {type: [number, string, boolean]}
+      metrics:
+        type: object
+        minProperties: 1
+        additionalProperties: false
+        description: "the loss: sum over these of ((ours - target)/sigma)^2; all else of the paper is validation"
+        properties:
+          theta_T:
+            type: object
+            additionalProperties: false
+            required: [target_deg, sigma_deg, D_mm, theta_deg, Xi_cm, n_balls]
+            properties:
+              target_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+              sigma_deg: {$ref: "#/$defs/positive"}
+              D_mm: {$ref: "#/$defs/positive"}
+              theta_deg: {allOf: [{$ref: "#/$defs/angle_list"}, {minItems: 3}]}
+              Xi_cm: {$ref: "#/$defs/positive"}
+              n_balls: {type: integer, minimum: 1}
+          theta_AB:
+            type: object
+            additionalProperties: false
+            required: [target_deg, sigma_deg, D_mm, theta_deg, Xi_cm, n_balls]
+            properties:
+              target_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+              sigma_deg: {$ref: "#/$defs/positive"}
+              D_mm: {$ref: "#/$defs/positive"}
+              theta_deg: {allOf: [{$ref: "#/$defs/angle_list"}, {minItems: 2}]}
+              Xi_cm: {$ref: "#/$defs/positive"}
+              n_balls: {type: integer, minimum: 1}
+              level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.5,
+                      description: "theta_AB is where the trapped fraction falls through this"}
+          K:
+            type: object
+            additionalProperties: false
+            required: [target_m_s2, sigma_factor, D_mm, theta_deg, Xi_cm, n_balls]
+            properties:
+              target_m_s2: {$ref: "#/$defs/positive"}
+              sigma_factor: {type: number, exclusiveMinimum: 1, description: "scored on ln K: sigma = ln(this)"}
+              D_mm: {$ref: "#/$defs/positive"}
+              theta_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
+              Xi_cm: {allOf: [{$ref: "#/$defs/positive_list"}, {minItems: 2}]}
+              n_balls: {type: integer, minimum: 1}
+              min_trapped_fraction: {type: number, minimum: 0, maximum: 1, default: 0.9,
+                                     description: "a run-up with fewer balls trapped is left out of K"}

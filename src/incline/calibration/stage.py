@@ -1,0 +1,307 @@
+"""The calibration stage's jobs: one candidate's simulations and score, and the gather of all of them.
+
+Public: ENGINE, conditions, point_params, run_point, run_point_to_file, gather, best_fragment,
+gather_to_files.
+A point runs every condition (D, θ, X_i) its metrics need, once each: a condition two metrics share
+(θ_AB's lowest angle and K's first run-up, say) is simulated once with the larger ball count. Seeds
+come from incline.seeds keyed on (calibration seed, engine, bed, D, θ, X_i), not on the candidate:
+every candidate launches the same balls, so differences between points are the parameters', not the
+draw's (common random numbers).
+"""
+import contextlib
+import datetime
+import json
+import logging
+import math
+import os
+
+import numpy as np
+import xarray as xr
+import yaml
+
+from incline import batches, beds, provenance, records
+from incline import config as grid
+from incline.figures import calibration_loss, save
+from incline.fit import exponential_tail, mean_trapped
+from incline.seeds import stable_key
+
+from . import candidates as cands
+from . import metrics
+
+ENGINE = cands.ENGINE
+METRICS = ("theta_T", "theta_AB", "K")
+_STATUS_FILL = -1
+
+
+def _listed(value):
+    return value if isinstance(value, list) else [value]
+
+
+def metric_conditions(metric):
+    """A metric's conditions as canonical (D mm, θ degree, X_i cm) strings, in grid order."""
+    return [(grid.fmt(D), grid.fmt(t), grid.fmt(x)) for D in _listed(metric["D_mm"])
+            for t in _listed(metric["theta_deg"]) for x in _listed(metric["Xi_cm"])]
+
+
+def conditions(metric_config):
+    """{condition: n_balls} over every configured metric, in order of first use."""
+    out = {}
+    for name in METRICS:
+        if name in metric_config:
+            for c in metric_conditions(metric_config[name]):
+                out[c] = max(out.get(c, 0), int(metric_config[name]["n_balls"]))
+    return out
+
+
+def _parameter_value(value, numeric):
+    if value is None:
+        return math.nan if numeric else ""
+    if numeric:
+        return float(value)
+    return str(value).lower() if isinstance(value, bool) else str(value)
+
+
+def point_params(config, candidate):
+    """The plain-builtin slice of config one point's job uses (its rule's params)."""
+    cal = config["calibration"]
+    edited = cands.apply(config, candidate)
+    paths = cands.parameter_paths(config)
+    numeric = {p: all(isinstance(v, (int, float)) and not isinstance(v, bool)
+                      for s in cal["searches"].values() for v in s["grid"].get(p, []))
+               for p in paths}
+    return {
+        "name": candidate.name,
+        "search": candidate.search,
+        "roughness": candidate.roughness,
+        "overrides": [[p, v] for p, v in candidate.overrides],
+        "roughness_overrides": dict(cal.get("roughness", {}).get(candidate.roughness, {})),
+        "parameters": {p: _parameter_value(cands.get_path(edited, p), numeric[p]) for p in paths},
+        "bed": cal["bed"],
+        "bed_settings": cands.bed_settings(config, candidate),
+        "settings": grid.engine_settings(edited, ENGINE, cal["bed"]),
+        "metrics": {name: cal["metrics"][name] for name in METRICS if name in cal["metrics"]},
+        "missing_penalty": cal["missing_penalty"],
+        "seed": cal["seed"],
+        "n_boot": cal.get("n_boot", 100),
+        "L0_mm": config["fit"].get("L0_mm", "auto"),
+    }
+
+
+def _alpha_seed(seed, condition):
+    return int(np.random.SeedSequence(int(seed), spawn_key=stable_key("alpha", *condition)).generate_state(1)[0])
+
+
+def _summaries(params, runs):
+    """Per-condition statistics of the balls: counts, trapped fraction, L̃ ± SE, α ± SE (+ replicates)."""
+    L0 = params["L0_mm"] if params["L0_mm"] == "auto" else params["L0_mm"] / 1000
+    out = {name: [] for name in ("V_i", "n", "n_trapped", "n_escaped", "n_timeout", "trapped_fraction",
+                                 "L_mean", "L_mean_se", "alpha", "alpha_se")}
+    boots = []
+    for condition, balls in runs.items():
+        status = balls["status"].values.ravel()
+        dist = balls["stop_distance"].values.ravel()
+        censored = status != records.TRAPPED
+        tail = exponential_tail(dist, censored, L0, params["n_boot"], _alpha_seed(params["seed"], condition))
+        L_mean, L_se, _ = mean_trapped(dist, censored)
+        out["V_i"].append(float(balls["V_i"].values.ravel()[0]))
+        out["n"].append(status.size)
+        for name, flag in (("n_trapped", records.TRAPPED), ("n_escaped", records.ESCAPED),
+                           ("n_timeout", records.TIMEOUT)):
+            out[name].append(int((status == flag).sum()))
+        out["trapped_fraction"].append(float((status == records.TRAPPED).mean()))
+        out["L_mean"].append(L_mean)
+        out["L_mean_se"].append(L_se)
+        out["alpha"].append(tail.alpha)
+        out["alpha_se"].append(tail.alpha_se)
+        boots.append(tail.alpha_boot)
+    return {k: np.asarray(v) for k, v in out.items()}, boots
+
+
+def _metric(name, spec, index, summary, boots):
+    at = [index[c] for c in metric_conditions(spec)]
+    theta = np.array([float(c[1]) for c in metric_conditions(spec)])
+    if name == "theta_T":
+        alpha_boot = None
+        if all(b is not None and b.size == boots[at[0]].size and b.size > 0 for b in (boots[i] for i in at)):
+            alpha_boot = np.stack([boots[i] for i in at])
+        return metrics.theta_T(theta, summary["alpha"][at], summary["alpha_se"][at], float(spec["D_mm"]) / 1000,
+                               alpha_boot=alpha_boot)
+    if name == "theta_AB":
+        return metrics.theta_AB(theta, summary["trapped_fraction"][at], spec.get("level", 0.5))
+    return metrics.K(summary["V_i"][at], summary["L_mean"][at], summary["L_mean_se"][at],
+                     summary["trapped_fraction"][at], spec.get("min_trapped_fraction", 0.9))
+
+
+def _units(name):
+    return {"theta_T": "degree", "theta_AB": "degree", "K": "m s-2"}[name]
+
+
+def run_point(bed, params, log):
+    """The point Dataset: per-condition balls and statistics, the metrics, their terms and the loss."""
+    plan = conditions(params["metrics"])
+    runs = {}
+    for condition, n in plan.items():
+        D, theta, Xi = condition
+        runs[condition] = batches.simulate(ENGINE, params["bed"], bed, D, theta, Xi, 0, n, params["settings"],
+                                           params["seed"], log)
+    summary, boots = _summaries(params, runs)
+    index = {c: i for i, c in enumerate(plan)}
+    n_ball = max(plan.values())
+    stop = np.full((len(plan), n_ball), np.nan)
+    status = np.full((len(plan), n_ball), _STATUS_FILL, dtype=np.int8)
+    for i, balls in enumerate(runs.values()):
+        n = balls.sizes["ball"]
+        stop[i, :n] = balls["stop_distance"].values.ravel()
+        status[i, :n] = balls["status"].values.ravel()
+
+    ds = xr.Dataset(coords={
+        "condition": np.arange(len(plan), dtype=np.int32),
+        "D": ("condition", [float(c[0]) / 1000 for c in plan], {"units": "m", "long_name": "ball diameter"}),
+        "theta": ("condition", [float(c[1]) for c in plan], {"units": "degree", "long_name": "inclination"}),
+        "Xi": ("condition", [float(c[2]) / 100 for c in plan], {"units": "m", "long_name": "run-up"}),
+    })
+    ds["stop_distance"] = (("condition", "ball"), stop, {"units": "m", "long_name": records.VARIABLES["stop_distance"][1]})
+    ds["status"] = (("condition", "ball"), status, {k: v for k, v in records.STATUS_ATTRS.items()})
+    units = {"V_i": "m s-1", "L_mean": "m", "L_mean_se": "m", "alpha": "m-1", "alpha_se": "m-1"}
+    for name, values in summary.items():
+        ds[name] = ("condition", values, {"units": units.get(name, "1")})
+    ds["used_by"] = ("condition", [" ".join(m for m, spec in params["metrics"].items()
+                                            if c in metric_conditions(spec)) for c in plan])
+
+    values = {}
+    for name, spec in params["metrics"].items():
+        m = _metric(name, spec, index, summary, boots)
+        values[name] = m.value
+        ds[name] = ((), m.value, {"units": _units(name)})
+        ds[f"{name}_ci_low"], ds[f"{name}_ci_high"] = ((), m.ci[0]), ((), m.ci[1])
+        if m.reason:
+            ds.attrs[f"reason_{name}"] = m.reason
+            log.info("%s: %s", name, m.reason)
+    total, terms, n_missing = metrics.loss(values, params["metrics"], params["missing_penalty"])
+    for name, t in terms.items():
+        ds[f"term_{name}"] = ((), t, {"long_name": f"(({name} - target)/sigma)^2, NaN where missing"})
+    ds["loss"] = ((), total, {"long_name": "sum of terms, missing_penalty per missing metric"})
+    ds["n_missing"] = ((), np.int32(n_missing))
+    for path, value in params["parameters"].items():
+        ds[path] = ((), value, {"long_name": f"config value at {path} (NaN or '': not set)"})
+    ds["roughness"] = ((), params["roughness"])
+    ds.attrs.update(point=params["name"], search=params["search"],
+                    overrides=json.dumps(params["overrides"]),
+                    roughness_overrides=json.dumps(params["roughness_overrides"]),
+                    bed_settings=json.dumps(params["bed_settings"]), settings=json.dumps(params["settings"]))
+    log.info("%s: loss %.4g (%s)", params["name"], total, ", ".join(f"{k} {v:.4g}" for k, v in values.items()))
+    return ds
+
+
+@contextlib.contextmanager
+def _logged(name, log_path):
+    """A logger writing to log_path for the block; an exception is logged with its traceback, then raised."""
+    log = logging.getLogger(f"incline.calibration.{name}")
+    log.setLevel(logging.INFO)
+    handler = logging.FileHandler(log_path, mode="w")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(message)s"))
+    log.addHandler(handler)
+    try:
+        yield log
+    except Exception:
+        log.exception("%s failed", name)
+        raise
+    finally:
+        log.removeHandler(handler)
+        handler.close()
+
+
+def run_point_to_file(params, bed_path, out_path, log_path):
+    """Simulate and score one candidate; write its Dataset atomically with provenance."""
+    with _logged(params["name"], log_path) as log:
+        bed = beds.load(bed_path)
+        ds = run_point(bed, params, log)
+        ds.attrs.update(provenance.attrs({"point": params, "bed_config_hash": bed.attrs.get("config_hash", "")},
+                                         seed=int(params["seed"]), engine=ENGINE, bed=params["bed"]))
+        provenance.write_netcdf(ds, out_path, encoding={"status": {"_FillValue": _STATUS_FILL}})
+
+
+def gather(paths):
+    """All points along `point`, best first by metrics.rank in a `rank` variable (1 = best)."""
+    points = [xr.load_dataset(p) for p in paths]
+    names = [ds.attrs["point"] for ds in points]
+    keep = {"point", "search", "overrides", "roughness_overrides", "bed_settings", "settings", "config_hash"}
+    per_point = {k: [ds.attrs[k] for ds in points] for k in keep}
+    stripped = [ds.drop_attrs(deep=False) for ds in points]
+    ds = xr.concat(stripped, dim="point", data_vars="all", coords="minimal", compat="override", join="outer")
+    ds = ds.assign_coords(point=names)
+    for key in keep - {"point"}:
+        ds[key] = ("point", per_point[key])
+    for name in METRICS:
+        reasons = [p.attrs.get(f"reason_{name}", "") for p in points]
+        if any(reasons):
+            ds[f"reason_{name}"] = ("point", reasons)
+    order = metrics.rank(ds["loss"].values.tolist(), ds["n_missing"].values.tolist())
+    rank = np.empty(len(order), dtype=np.int32)
+    rank[order] = np.arange(1, len(order) + 1)
+    ds["rank"] = ("point", rank, {"long_name": "1 = best: fewest missing metrics, then lowest loss"})
+    return ds
+
+
+def _nest(pairs):
+    out = {}
+    for path, value in pairs:
+        node = out
+        *parents, leaf = path.split(".")
+        for key in parents:
+            node = node.setdefault(key, {})
+        node[leaf] = value
+    return out
+
+
+def _merge(into, extra):
+    for key, value in extra.items():
+        if isinstance(value, dict) and isinstance(into.get(key), dict):
+            _merge(into[key], value)
+        else:
+            into[key] = value
+    return into
+
+
+def best_fragment(points, bed, run):
+    """best.yaml's text: the best point's values as a config fragment, under a comment naming the run.
+
+    run: {"date", "config_hash", "git_commit"} of this gather.
+    """
+    best = int(np.flatnonzero(points["rank"].values == 1)[0])
+    p = points.isel(point=best)
+    fragment = {"beds": {bed: json.loads(str(p["roughness_overrides"].values))}}
+    _merge(fragment, _nest(json.loads(str(p["overrides"].values))))
+    scored = [name for name in METRICS if name in points]
+    summary = ", ".join(f"{name} {float(p[name]):.4g} {p[name].attrs['units']}" for name in scored)
+    header = [f"# Calibration run {run['date']}: config hash {run['config_hash'][:16]}, git commit "
+              f"{run['git_commit'][:12]}",
+              f"# best point {p['point'].item()} of {points.sizes['point']}: loss {float(p['loss']):.4g} "
+              f"({int(p['n_missing'])} metric(s) missing); {summary}",
+              "# results/calibration/points.nc holds every point; docs/calibration.md the protocol."]
+    return "\n".join(header) + "\n" + yaml.safe_dump(fragment, sort_keys=False)
+
+
+def gather_to_files(point_paths, calibration, out_nc, out_png, out_yaml, log_path):
+    """Write points.nc, loss.png and best.yaml from the point files.
+
+    calibration: the config's calibration section (its hash, with the points', names the run in best.yaml).
+    """
+    with _logged("gather", log_path) as log:
+        _gather_to_files(point_paths, calibration, out_nc, out_png, out_yaml, log)
+
+
+def _gather_to_files(point_paths, calibration, out_nc, out_png, out_yaml, log):
+    points = gather(point_paths)
+    point_hashes = sorted(str(h) for h in points["config_hash"].values)
+    points.attrs.update(provenance.attrs({"calibration": calibration, "points": point_hashes}))
+    provenance.write_netcdf(points, out_nc, encoding={"status": {"_FillValue": _STATUS_FILL, "dtype": "int8"}})
+    save(calibration_loss.plot(points, calibration["metrics"]), out_png)
+    run = {"date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+           "config_hash": points.attrs["config_hash"], "git_commit": points.attrs["git_commit"]}
+    text = best_fragment(points, calibration["bed"], run)
+    tmp = f"{out_yaml}.tmp"
+    with open(tmp, "w") as handle:
+        handle.write(text)
+    os.replace(tmp, out_yaml)
+    log.info("%d points; best:\n%s", points.sizes["point"], text)

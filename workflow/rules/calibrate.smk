@@ -1,0 +1,101 @@
+# The calibration (docs/calibration.md): `snakemake calibrate` scores every candidate of config["calibration"]
+# by the protocol fixed there. Not part of `rule all`: its best values are copied into the config by hand.
+from incline.calibration import candidates as calibration_candidates
+from incline.calibration import stage as calibration_stage
+
+CALIBRATION = ({c.name: c for c in calibration_candidates.candidates(config)}
+               if "calibration" in config else {})
+CALIBRATION_CODE = engine_sources("dem3d") + sources(
+    "config", "calibration/__init__", "calibration/candidates", "calibration/metrics", "calibration/stage",
+    "fit/tails", "fit/survival", "fit/transition")
+
+
+def calibration_candidate(w):
+    if w.point not in CALIBRATION:
+        raise WorkflowError(f"{w.point!r} is not a point of config calibration.searches")
+    return CALIBRATION[w.point]
+
+
+def calibration_bed_path(candidate):
+    return f"results/calibration/beds/{calibration_candidates.bed_id(config, candidate)}.nc"
+
+
+def calibration_bed_settings(w):
+    for candidate in CALIBRATION.values():
+        if calibration_candidates.bed_id(config, candidate) == w.calbed:
+            return plain(calibration_candidates.bed_settings(config, candidate))
+    raise WorkflowError(f"no calibration point runs on bed {w.calbed!r}")
+
+
+def calibration_points(w):
+    if not CALIBRATION:
+        raise WorkflowError("`calibrate` needs a `calibration` section in the config (see docs/calibration.md)")
+    return [f"results/calibration/points/{name}.nc" for name in CALIBRATION]
+
+
+rule calibration_bed:
+    input:
+        code=sources("beds", "bedfile", "provenance"),
+    output:
+        "results/calibration/beds/{calbed}.nc",
+    params:
+        bed=calibration_bed_settings,
+    wildcard_constraints:
+        calbed="[A-Za-z][A-Za-z0-9_]*",
+    log:
+        "logs/calibration/bed_{calbed}.log",
+    benchmark:
+        "benchmarks/out/calibration/bed_{calbed}.tsv"
+    threads: 1
+    resources:
+        mem_mb=1500,
+        runtime=10,
+    script:
+        "../scripts/calibrate_bed.py"
+
+
+rule calibration_point:
+    input:
+        bed=lambda w: calibration_bed_path(calibration_candidate(w)),
+        code=CALIBRATION_CODE,
+    output:
+        "results/calibration/points/{point}.nc",
+    params:
+        point=lambda w: plain(calibration_stage.point_params(config, calibration_candidate(w))),
+    wildcard_constraints:
+        point=r"[A-Za-z][A-Za-z0-9_.\-]*",
+    log:
+        "logs/calibration/{point}.log",
+    benchmark:
+        "benchmarks/out/calibration/{point}.tsv"
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=30,
+    script:
+        "../scripts/calibrate_point.py"
+
+
+rule calibration_gather:
+    input:
+        points=calibration_points,
+        code=sources("calibration/metrics", "calibration/stage", "figures/calibration_loss", "provenance"),
+    output:
+        points="results/calibration/points.nc",
+        loss="results/calibration/loss.png",
+        best="results/calibration/best.yaml",
+    params:
+        calibration=plain(config.get("calibration", {})),
+    log:
+        "logs/calibration/gather.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    script:
+        "../scripts/calibrate_gather.py"
+
+
+rule calibrate:
+    input:
+        rules.calibration_gather.output,
