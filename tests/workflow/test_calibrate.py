@@ -50,8 +50,8 @@ def test_tiny_calibration_end_to_end(tmp_path):
     snakemake(workdir, "--cores", "2", "calibrate")
     out = workdir / "results" / "calibration"
     points = xr.load_dataset(out / "points.nc")
-    (path,) = config["calibration"]["searches"]["restitution"]["grid"]
-    values = config["calibration"]["searches"]["restitution"]["grid"][path]
+    cal = config["calibration"]
+    ((path, values),) = cal["searches"]["rolling"]["grid"].items()
     assert points.sizes["point"] == len(values)
     assert sorted(points[path].values.tolist()) == sorted(values)
     for name in ("loss", "n_missing", "rank", "theta_T", "theta_AB", "K", "term_K", "trapped_fraction"):
@@ -61,7 +61,7 @@ def test_tiny_calibration_end_to_end(tmp_path):
     assert (out / "loss.png").stat().st_size > 10_000
     text = (out / "best.yaml").read_text()
     assert text.startswith("# Calibration run ")
-    best = yaml.safe_load(text)
-    assert best["engines"]["dem3d"]["e_n"] in values
-    assert best["beds"]["sand"] == config["calibration"]["roughness"]["smooth"]
+    best = yaml.safe_load(text)["beds"][cal["bed"]]
+    assert best.pop("contact") == {"mu_roll": points[path].values[points["rank"].values == 1][0]}
+    assert best == cal["roughness"]["smooth"]
     assert "Nothing to be done" in snakemake(workdir, "-n", "calibrate").output
