@@ -1,7 +1,7 @@
 """The calibration stage's jobs: one candidate's simulations and score, and the gather of all of them.
 
-Public: ENGINE, conditions, point_params, run_point, run_point_to_file, gather, best_fragment,
-gather_to_files.
+Public: conditions, metric_conditions, point_params, run_point, run_point_to_file, gather,
+best_fragment, gather_to_files.
 A point runs every condition (D, θ, X_i) its metrics need, once each: a condition two metrics share
 (θ_AB's lowest angle and K's first run-up, say) is simulated once with the larger ball count. Seeds
 come from incline.seeds keyed on (calibration seed, engine, bed, D, θ, X_i), not on the candidate:
@@ -121,11 +121,11 @@ def _metric(name, spec, index, summary, boots):
     at = [index[c] for c in metric_conditions(spec)]
     theta = np.array([float(c[1]) for c in metric_conditions(spec)])
     if name == "theta_T":
-        alpha_boot = None
-        if all(b is not None and b.size == boots[at[0]].size and b.size > 0 for b in (boots[i] for i in at)):
-            alpha_boot = np.stack([boots[i] for i in at])
+        # replicates over balls where α was fitted; NaN rows elsewhere, which transition_angle drops with α
+        n_boot = max(boots[i].size for i in at)
+        alpha_boot = np.stack([boots[i] if boots[i].size == n_boot else np.full(n_boot, np.nan) for i in at])
         return metrics.theta_T(theta, summary["alpha"][at], summary["alpha_se"][at], float(spec["D_mm"]) / 1000,
-                               alpha_boot=alpha_boot)
+                               alpha_boot=alpha_boot if n_boot else None)
     if name == "theta_AB":
         return metrics.theta_AB(theta, summary["trapped_fraction"][at], spec.get("level", 0.5))
     return metrics.K(summary["V_i"][at], summary["L_mean"][at], summary["L_mean_se"][at],
@@ -173,7 +173,8 @@ def run_point(bed, params, log):
         m = _metric(name, spec, index, summary, boots)
         values[name] = m.value
         ds[name] = ((), m.value, {"units": _units(name)})
-        ds[f"{name}_ci_low"], ds[f"{name}_ci_high"] = ((), m.ci[0]), ((), m.ci[1])
+        for end, value in (("low", m.ci[0]), ("high", m.ci[1])):
+            ds[f"{name}_ci_{end}"] = ((), value, {"units": _units(name), "long_name": f"{name}, 95% interval ({end})"})
         if m.reason:
             ds.attrs[f"reason_{name}"] = m.reason
             log.info("%s: %s", name, m.reason)
