@@ -39,8 +39,11 @@ def sources(*names):
 
 
 def engine_sources(engine):
-    private = sorted(str(p) for p in Path(SRC).glob(f"_{engine}_*.py"))
-    return sources(engine, "engines", "batches", "records", "seeds", "launch", "provenance") + private
+    """An engine's modules: a package's every file (dem3d/), or a module and its private kernels."""
+    package = Path(SRC, engine)
+    own = (sorted(str(p) for p in package.glob("*.py")) if package.is_dir()
+           else sources(engine) + sorted(str(p) for p in Path(SRC).glob(f"_{engine}_*.py")))
+    return own + sources("engines", "batches", "records", "seeds", "launch", "provenance")
 
 
 def plain(value):
