@@ -5,6 +5,7 @@ from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from incline import config as grid
+from incline.calibration import check as check_calibration
 
 try:
     validate(config, "../schemas/config.schema.yaml")
@@ -15,6 +16,7 @@ except WorkflowError as error:
     raise WorkflowError(f"config error at {cause.json_path.replace('$.', '', 1)}: {cause.message}") from None
 try:
     grid.check(config)
+    check_calibration(config, validate=lambda c: validate(c, "../schemas/config.schema.yaml", set_default=False))
 except grid.ConfigError as error:
     raise WorkflowError(f"config error: {error}") from None
 
@@ -37,8 +39,11 @@ def sources(*names):
 
 
 def engine_sources(engine):
-    private = sorted(str(p) for p in Path(SRC).glob(f"_{engine}_*.py"))
-    return sources(engine, "engines", "batches", "records", "seeds", "launch", "provenance") + private
+    """An engine's modules: a package's every file (dem3d/), or a module and its private kernels."""
+    package = Path(SRC, engine)
+    own = (sorted(str(p) for p in package.glob("*.py")) if package.is_dir()
+           else sources(engine) + sorted(str(p) for p in Path(SRC).glob(f"_{engine}_*.py")))
+    return own + sources("engines", "batches", "records", "seeds", "launch", "provenance")
 
 
 def plain(value):
