@@ -36,12 +36,13 @@ engines:
   dem3d:
     e_n: 0.6
     mu: 0.13
-    t_c_s: 5.0e-5
+    t_c_s: 1.0e-4        # the largest with results indistinguishable from t_c/2 (benchmarks/README.md, convergence)
     dt_per_t_c: 0.02
     contact_law: linear
     clip_normal_force: false   # F_n may pull at the end of a contact, so the restitution is exactly e_n
     v_stop_cm_s: 0.1
     t_rest_s: 0.1
+    t_hold_s: 0.005      # with rolling resistance: held this long on unmobilised springs is trapped (docs/dissipation.md)
     t_max_s: 20
   bds2d:
     e_n: 0.6
@@ -156,13 +157,20 @@ calibration:
   roughness:             # named overrides of the bed's geometry
     wave1: {r_min_mm: 0.125, r_max_mm: 0.325, height_jitter_mm: 0.125}   # the bed calibrated without rolling resistance
     paper: {r_min_mm: 0.20, r_max_mm: 0.25, height_jitter_mm: 0.0}      # the paper's grain radii
+    paper_jitter: {r_min_mm: 0.20, r_max_mm: 0.25, height_jitter_mm: 0.05}   # the same, glue depth varying by 0.05 mm
   searches:              # each a factorial grid: roughness variant x every combination of the paths' values
     ball_lever:          # EPSD rolling resistance with the ball's radius as lever: holds iff tan(theta) < mu_roll
-      roughness: [wave1, paper]
+      roughness: [paper, paper_jitter]
       grid:
         beds.sand.contact.roll_lever: [ball]
-        beds.sand.contact.mu_roll: [0.025, 0.03, 0.035, 0.04, 0.045]
+        beds.sand.contact.mu_roll: [0.03, 0.035, 0.04, 0.045, 0.05]
         beds.sand.contact.e_n: [0.6, 0.3]
+    wave1_bed:           # the wave-1 roughness with rolling resistance: 16-ball probes traps 2 mm balls up to 6 deg
+      roughness: [wave1]
+      grid:
+        beds.sand.contact.roll_lever: [ball]
+        beds.sand.contact.mu_roll: [0.03, 0.035, 0.04]
+        beds.sand.contact.e_n: [0.6]
     reduced_lever:       # LIGGGHTS's lever R r/(R + r): mu_roll scaled by (R + r)/r = 23.9 (10.3 mm ball, r 0.225 mm),
       roughness: [paper] # so the big ball feels 0.03-0.04 as above; a 2 mm ball then feels 0.13-0.18
       grid:
@@ -174,7 +182,7 @@ calibration:
       target_deg: 4.6
       sigma_deg: 0.3
       D_mm: 2
-      theta_deg: [3, 3.5, 4, 4.5, 5, 5.5]
+      theta_deg: [3, 3.5, 4, 4.5, 5, 5.5, 6, 7]
       Xi_cm: 0.2
       n_balls: 32
     theta_AB:            # theta_AB(10.3 mm): where the fraction trapped within the strip falls through 0.5
