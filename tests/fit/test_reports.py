@@ -46,6 +46,19 @@ def test_table1_beside_the_paper():
     assert "690 cm" in out["md"] and r"\begin{tabular}" in out["tex"]
 
 
+def test_table1_flags_a_negative_V_min():
+    """A V_min < 0 (fit's V_min_flag 1) is marked in every format, never shown bare."""
+    ds = table1_fit()
+    ds["V_min"][-1] = -0.04
+    ds["V_min_flag"] = ("D", np.array([0] * (ds.sizes["D"] - 1) + [1], dtype=np.int8))
+    out = tables.table1(ds, ROWS)
+    rows = list(csv.DictReader(io.StringIO(out["csv"])))
+    assert [r["V_min_flag"] for r in rows] == [""] * (len(ROWS) - 1) + ["negative"]
+    last = out["md"].splitlines()[len(ROWS) + 1]
+    assert last.rstrip(" |").endswith("†") and "†: V_min < 0" in out["md"]
+    assert r"$^\dagger$" in out["tex"]
+
+
 def test_table1_not_run():
     out = tables.table1(None, ROWS)
     assert out["md"].count("not run") == 4 * len(ROWS)
@@ -175,3 +188,17 @@ def test_setup_rows_read_the_config():
     assert "mu_roll: 0.1, roll_lever: reduced" in rows[f"setup.rolling_resistance.{bed}"]["ours"]
     assert rows[f"setup.contact.{bed}"]["status"] == "departs"
     assert all(r["status"] in ("matches", "departs") for r in rows.values() if r["role"] == "setup")
+
+
+def test_calibration_targets_are_the_configs():
+    """The scorecard's calibration rows are the targets of the config's calibration loss, at its values."""
+    config = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
+    metrics = config["calibration"]["metrics"]
+    row_of = {"theta_T": "fig02.theta_T.D{:g}", "theta_AB": "fig04.theta_AB.D{:g}", "K": "table1.K.D{:g}"}
+    assert set(metrics) == set(row_of)
+    rows = {r["id"]: r for r in scorecard.build({}, [], PAPER)[1]["rows"]}
+    for name, metric in metrics.items():
+        rid = row_of[name].format(metric["D_mm"])
+        assert rid in scorecard.CALIBRATION_TARGETS and rows[rid]["role"] == "calibration"
+        target = next(v for k, v in metric.items() if k.startswith("target_"))
+        assert rows[rid]["paper"] == pytest.approx(target)
