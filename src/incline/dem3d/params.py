@@ -4,6 +4,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from incline import constants
+
 ROLL_LEVERS = ("ball", "reduced")
 CONTACT_LAWS = ("linear", "hertz")
 
@@ -14,8 +16,8 @@ class Params:
     mu: float = 0.13             # Coulomb friction coefficient
     t_c: float = 5.0e-5          # contact duration, s; the overlap at 0.5 m/s is v t_c/π ≈ 8 µm (< 1% of R = 1 mm)
     dt: float | None = None      # time step, s; None → t_c/50, the coarsest allowed
-    g: float = 9.81              # gravity, m s-2
-    density: float = 7850.0      # ball density, kg m-3 (steel)
+    g: float = constants.G       # gravity, m s-2
+    density: float = constants.STEEL_DENSITY   # ball density, kg m-3
     v_stop: float = 1.0e-3       # a ball slower than this, m/s, ...
     t_rest: float = 0.05         # ... for this long, s, is trapped
     t_hold: float = 0.0          # with mu_roll > 0: so slow and held by unmobilised springs this long, s,
