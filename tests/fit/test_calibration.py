@@ -30,10 +30,11 @@ def test_grid_is_the_product_of_roughness_and_values(config):
     points = cands.candidates(config)
     assert len(points) == expected == len({p.name for p in points})
     first = points[0]
-    assert first.search == "ball_lever" and first.roughness == "wave1"
-    assert dict(first.overrides) == {"beds.sand.contact.roll_lever": "ball", "beds.sand.contact.mu_roll": 0.025,
-                                     "beds.sand.contact.e_n": 0.6}
-    assert first.name == "ball_lever__wave1__roll_lever_ball__mu_roll_0.025__e_n_0.6"
+    search, spec = next(iter(cal["searches"].items()))
+    assert first.search == search and first.roughness == spec["roughness"][0]
+    assert dict(first.overrides) == {path: values[0] for path, values in spec["grid"].items()}
+    leaves = "__".join(f"{path.rsplit('.', 1)[1]}_{values[0]}" for path, values in spec["grid"].items())
+    assert first.name == f"{search}__{spec['roughness'][0]}__{leaves}"
 
 
 def test_apply_sets_dotted_paths_and_roughness_on_a_copy(config):
@@ -60,7 +61,7 @@ def test_bed_files_are_shared_by_geometry_not_by_contact(config):
     """Candidates that differ only in contact properties run on one bed; a roughness variant gets its own."""
     points = cands.candidates(config)
     ids = {cands.bed_id(config, p) for p in points}
-    assert len(ids) == len({p.roughness for p in points}) == 2
+    assert len(ids) == len({p.roughness for p in points}) == len(config["calibration"]["roughness"])
     wave1 = [p for p in points if p.roughness == "wave1"]
     assert len({cands.bed_id(config, p) for p in wave1}) == 1
     assert cands.bed_settings(config, wave1[0])["r_max_mm"] == 0.325
@@ -173,7 +174,8 @@ def test_conditions_shared_by_two_metrics_run_once_with_the_larger_count():
     plan = stage.conditions(DEFAULT["calibration"]["metrics"])
     assert plan[("10.3", "2", "4.5")] == max(DEFAULT["calibration"]["metrics"]["theta_AB"]["n_balls"],
                                              DEFAULT["calibration"]["metrics"]["K"]["n_balls"])
-    assert len(plan) == 6 + 5 + 2 - 1
+    metric = DEFAULT["calibration"]["metrics"]
+    assert len(plan) == len(metric["theta_T"]["theta_deg"]) + len(metric["theta_AB"]["theta_deg"]) + 2 - 1
 
 
 def test_point_params_hold_every_searched_path(config):

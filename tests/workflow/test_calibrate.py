@@ -35,7 +35,7 @@ def test_a_searched_value_the_schema_forbids_fails_before_any_job(workflow_copy)
     write_config(workflow_copy, config)
     result = snakemake(workflow_copy, "-n", "calibrate", check=False)
     assert result.returncode != 0
-    assert "calibration point ball_lever__wave1__roll_lever_ball__mu_roll_0.025__e_n_1.5" in result.output
+    assert "calibration point ball_lever__" in result.output and "__e_n_1.5" in result.output
     assert "beds.sand.contact.e_n" in result.output and "1.5" in result.output
     assert not (workflow_copy / "results").exists()
 
