@@ -7,14 +7,18 @@ beds:
   sand:            # the experiments' surface: glued sand grains (paper: r 0.20-0.25 mm), compacity 0.8
     length_cm: 50
     width_cm: 2
-    # Calibrated roughness (benchmarks/roughness_calibration.md): spheres of the paper's sizes all resting
-    # on the base are far smoother than glued sand; a wider radius range about the same mean (0.225 mm)
-    # and a height jitter stand in for irregular grains and glue depth, and match alpha(3.5, 5 deg).
-    r_min_mm: 0.125
-    r_max_mm: 0.325
+    # Calibrated (`snakemake --cores 2 calibrate`, run 2026-12-16 08:21 UTC at commit de3d225, 26 points,
+    # best loss 0.50: theta_T(2 mm) 4.53, theta_AB(10.3 mm) 2.50 deg, K(10.3 mm) 0.38 m/s2; docs/calibration.md).
+    # The paper's grain radii, no jitter; the glue layer as EPSD rolling resistance and a low restitution.
+    r_min_mm: 0.20
+    r_max_mm: 0.25
     fraction: 0.80
-    height_jitter_mm: 0.125
+    height_jitter_mm: 0.0
     seed: 1
+    contact:
+      roll_lever: ball
+      mu_roll: 0.04
+      e_n: 0.3
   sand_spheres:    # the paper's grain sizes as they are: the 2D model's line (Fig. 3) and a smooth-bed reference
     length_cm: 50
     width_cm: 2
