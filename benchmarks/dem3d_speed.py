@@ -10,20 +10,25 @@ Cases
   three-grain pocket (three contacts every step);
 - flight: a 2 mm elastic ball bouncing 5 mm high over the sand bed, stepped (jumps off: the cost of an
   airborne step) and jumped (the cost per simulated airborne step with exact ballistic jumps);
-- reference points (issue 3): D=2 mm, θ=3.5°, X_i=0.2 cm on sand; D=10.3 mm, θ=2°,
-  X_i=10.5 cm on sand; D=5 mm, θ=1°, V_i=30 cm/s on the md bed (1 mm grains). Beds: beds.generate
-  (sand r 0.20–0.25 mm, md r 0.5 mm, fraction 0.8, 0.3 m × 0.02 m).
+- reference points: D=2 mm, θ=3.5°, X_i=0.2 cm on sand; D=10.3 mm, θ=2°, X_i=10.5 cm on sand; D=5 mm,
+  θ=1°, V_i=30 cm/s on the md bed (1 mm grains), with the default config's physics for each bed, at
+  wave 1's numerics (t_c 5e-5 s, fixed rest window) and as configured (t_c 1e-4 s, static hold).
+  Beds: beds.generate (sand r 0.20–0.25 mm, md r 0.5 mm, fraction 0.8, 0.3 m × 0.02 m).
 """
 import argparse
 import math
 import time
+from dataclasses import replace
+from pathlib import Path
 
 import numba
 import numpy as np
+import yaml
 from numba import njit
 
+from incline import beds, dem3d, engines, launch
+from incline import config as grid
 from incline.dem3d import contact
-from incline import beds, dem3d, launch
 
 
 def best(f, repeat):
@@ -167,21 +172,29 @@ def main():
     points = [("sand", sand, 2.0e-3, 3.5, launch.speed_from_runup(0.002, 3.5), "X_i=0.2 cm"),
               ("sand", sand, 10.3e-3, 2.0, launch.speed_from_runup(0.105, 2.0), "X_i=10.5 cm"),
               ("md", md, 5.0e-3, 1.0, 0.30, "V_i=30 cm/s")]
-    print("# reference points: s per ball (CPU), wall s per simulated ball-second, ns per step, fates")
+    config = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    bed_name = {"sand": "sand", "md": "md"}
+    physics = {}
+    for name in bed_name:
+        configured = engines.params("dem3d", grid.engine_settings(config, "dem3d", name))
+        # the same physics at the numerics of wave 1: t_c 5e-5 s and the fixed rest window only
+        physics[name] = {"wave-1 numerics": replace(configured, t_c=5e-5, dt=None, t_hold=0.0, t_max=20.0),
+                         "configured": replace(configured, t_max=20.0)}
+    print("# reference points, the default config's dem3d physics for each bed (sand: rolling resistance):")
+    print("# s per ball (CPU), s per simulated ball-second, ns per step, fates")
     for name, bed, D, theta, V, label in points:
-        P = dem3d.Params(t_max=20.0)
-        dem3d.run_batch(bed, D, theta, V, 1, 0, P)
-        t, ds = best(lambda: dem3d.run_batch(bed, D, theta, V, args.balls, 1, P, diagnostics=True), 1)
-        n = args.balls
-        sim = float(ds.stop_time.sum())
-        steps = int(ds.n_steps.sum())
-        contact = int(ds.n_contact_steps.sum())
-        fates = np.bincount(ds.status.values, minlength=4)
-        print(f"{name:4s} D={D * 1e3:5.1f} mm θ={theta:3.1f}° {label:12s} V_i={V * 100:5.1f} cm/s: "
-              f"{t / n:7.3f} s/ball, {t / sim:7.4f} s per ball-second, {t / steps * 1e9:6.1f} ns/step "
-              f"(contact {contact / steps:.0%} of steps), mean L {float(ds.stop_distance.mean()) * 100:5.1f} cm, "
-              f"trapped/escaped/timeout/error {fates.tolist()}")
-
+        for numerics, P in physics[name].items():
+            dem3d.run_batch(bed, D, theta, V, 1, 0, P)
+            t, ds = best(lambda: dem3d.run_batch(bed, D, theta, V, args.balls, 1, P, diagnostics=True), 1)
+            n = args.balls
+            sim = float(ds.stop_time.sum())
+            steps = int(ds.n_steps.sum())
+            contact = int(ds.n_contact_steps.sum())
+            fates = np.bincount(ds.status.values, minlength=4)
+            print(f"{name:4s} D={D * 1e3:5.1f} mm θ={theta:3.1f}° {label:12s} {numerics:16s} (t_c {P.t_c:g} s): "
+                  f"{t / n:7.3f} s/ball, {t / sim:7.4f} s per ball-second, {t / steps * 1e9:6.1f} ns/step "
+                  f"(contact {contact / steps:.0%} of steps), mean L {float(ds.stop_distance.mean()) * 100:5.1f} cm, "
+                  f"trapped/escaped/timeout/error {fates.tolist()}")
 
 if __name__ == "__main__":
     main()
