@@ -5,7 +5,8 @@
 Reads RUN_DIR/benchmarks/out/<rule>/**.tsv (written by each rule's `benchmark:`). Given the config of
 that run and another (e.g. config/config.yaml and config/paper.yaml), it also extrapolates the other's
 simulation cost: each point's measured seconds per ball (the mean over its campaign where the point
-was not run) times the balls the other config asks for, in core-seconds.
+was not run) times the balls the other config asks for, in core-seconds. Each config is read as
+`--configfile` gives it to the workflow: merged over config/config.yaml.
 """
 import csv
 import sys
@@ -13,8 +14,17 @@ from collections import defaultdict
 from pathlib import Path
 
 import yaml
+from snakemake.utils import update_config
 
 from incline import config as grid
+
+DEFAULT_CONFIG = Path(__file__).resolve().parents[1] / "config" / "config.yaml"
+
+
+def load_config(path):
+    config = yaml.safe_load(DEFAULT_CONFIG.read_text())
+    update_config(config, yaml.safe_load(Path(path).read_text()))
+    return config
 
 
 def rows(run_dir):
@@ -51,7 +61,7 @@ def seconds_per_ball(run_dir, config):
 
 
 def extrapolate(run_dir, run_config, other_config):
-    run, other = (yaml.safe_load(Path(p).read_text()) for p in (run_config, other_config))
+    run, other = (load_config(p) for p in (run_config, other_config))
     cost = seconds_per_ball(run_dir, run)
     total = 0.0
     print(f"\n{'campaign':<20} {'balls':>8} {'core-s (est.)':>14}")

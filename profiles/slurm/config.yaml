@@ -1,6 +1,7 @@
 # SLURM through snakemake-executor-plugin-slurm:
 #   snakemake --profile profiles/slurm [--configfile config/paper.yaml]
 # Set your account/partition below (or with --default-resources on the command line).
+# Each rule's threads, mem_mb and runtime are set in its rule (workflow/rules/), the one place for them.
 executor: slurm
 jobs: 200
 latency-wait: 60
@@ -9,17 +10,7 @@ retries: 1
 default-resources:
   slurm_account: "your_account"
   slurm_partition: "standard"
-  mem_mb: 1000
-  runtime: 30
   cpus_per_task: 1
-set-resources:
-  bed: {mem_mb: 1500, runtime: 15}
-  simulate: {mem_mb: 800, runtime: 120}
-  trace: {mem_mb: 800, runtime: 60}
-  cube: {mem_mb: 4000, runtime: 20}
-  fit: {mem_mb: 2000, runtime: 30}
-set-threads:
-  simulate: 1
 # Hundreds of small batches are bundled: 40 batch jobs run inside one SLURM job.
 groups:
   - simulate=sims

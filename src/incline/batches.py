@@ -1,23 +1,23 @@
-"""One simulation batch, from a point of the grid to a netCDF file.
+"""One simulation batch: a point of the grid to its per-ball records, labelled and checked.
 
-Public: BatchError, run_to_file.
-The point arrives as canonical strings in paper units (D mm, θ degrees, X_i cm), as in the path.
+Public: BatchError, simulate.
 """
 import logging
 import time
 
 import numpy as np
 
-from incline import beds, engines, provenance, records
+from incline import engines, records
 from incline.launch import speed_from_runup
-from incline.seeds import batch_seed
+
+log = logging.getLogger(__name__)
 
 
 class BatchError(RuntimeError):
     """The engine reported a numerical failure; the message names the point and the ball."""
 
 
-def _progress_logger(log):
+def _progress():
     """A progress(n_done, n_total) callback that logs balls done, rate and ETA."""
     start = time.monotonic()
 
@@ -29,22 +29,21 @@ def _progress_logger(log):
     return report
 
 
-def simulate(engine, bed_name, bed, D_mm, theta_deg, Xi_cm, batch, batch_size, settings, global_seed, log):
-    """The batch's per-ball records over (D, theta, Xi, ball), in SI; raises BatchError on engine errors."""
-    D, theta, Xi = float(D_mm) / 1000, float(theta_deg), float(Xi_cm) / 100
-    g = settings.get("g_m_s2", 9.81)
-    V_i = speed_from_runup(Xi, theta, g)
-    seed = batch_seed(global_seed, engine, bed_name, D_mm, theta_deg, Xi_cm, batch)
-    log.info("%s D=%s mm theta=%s deg Xi=%s cm batch %d: V_i = %.4g m/s, %d balls",
-             engine, D_mm, theta_deg, Xi_cm, batch, V_i, batch_size)
-    balls = engines.run_batch(engine, bed, D, theta, V_i, batch_size, seed, settings,
-                              progress=_progress_logger(log))
+def simulate(engine, bed, D, theta, Xi, batch, batch_size, settings, seed):
+    """The batch's per-ball records over (D, theta, Xi, ball), in SI; raises BatchError on engine errors.
+
+    D and Xi in m, theta in degrees; settings: the engine's config slice; seed: the batch's SeedSequence.
+    Balls are numbered batch * batch_size + 0, 1, ..., so batches of one point concatenate.
+    """
+    label = f"{engine} D={D * 1000:.6g} mm theta={theta:.6g} deg Xi={Xi * 100:.6g} cm batch {batch}"
+    V_i = speed_from_runup(Xi, theta, engines.params(engine, settings).g)
+    log.info("%s: V_i = %.4g m/s, %d balls", label, V_i, batch_size)
+    balls = engines.run_batch(engine, bed, D, theta, V_i, batch_size, seed, settings, progress=_progress())
     failed = np.flatnonzero(balls["status"].values == records.ERROR)
     if failed.size:
         first = int(failed[0])
         reason = str(balls["error_reason"].values[first]) if "error_reason" in balls else "no reason given"
-        raise BatchError(f"{engine} D={D_mm} mm theta={theta_deg} deg Xi={Xi_cm} cm batch {batch}: "
-                         f"ball {batch * batch_size + first} failed ({failed.size} in all): {reason}")
+        raise BatchError(f"{label}: ball {batch * batch_size + first} failed ({failed.size} in all): {reason}")
     balls = balls.drop_vars("error_reason", errors="ignore")
     balls = balls.assign_coords(ball=batch * batch_size + np.arange(batch_size, dtype=np.int32))
     balls = balls.expand_dims(D=[D], theta=[theta], Xi=[Xi])
@@ -55,30 +54,3 @@ def simulate(engine, bed_name, bed, D_mm, theta_deg, Xi_cm, batch, batch_size, s
     balls.attrs["seed_entropy"] = str(seed.entropy)
     balls.attrs["seed_spawn_key"] = ",".join(map(str, seed.spawn_key))
     return balls
-
-
-def run_to_file(engine, bed_name, bed_path, out_path, D_mm, theta_deg, Xi_cm, batch, batch_size, settings,
-                global_seed, log_path):
-    """Simulate one batch and write it atomically to out_path, logging progress to log_path."""
-    log = logging.getLogger(f"incline.batch.{out_path}")
-    log.setLevel(logging.INFO)
-    handler = logging.FileHandler(log_path, mode="w")
-    handler.setFormatter(logging.Formatter("%(asctime)s %(message)s"))
-    log.addHandler(handler)
-    try:
-        bed = beds.load(bed_path)
-        balls = simulate(engine, bed_name, bed, D_mm, theta_deg, Xi_cm, int(batch), int(batch_size), settings,
-                         global_seed, log)
-        config_slice = {"engine": engine, "settings": settings, "batch_size": batch_size,
-                        "seed": global_seed,
-                        "bed": {"name": bed_name, "config_hash": bed.attrs.get("config_hash", "")}}
-        balls.attrs.update(provenance.attrs(config_slice, seed=int(global_seed), engine=engine,
-                                            bed=bed_name))
-        provenance.write_netcdf(balls, out_path)
-        log.info("wrote %s", out_path)
-    except Exception:
-        log.exception("batch failed")
-        raise
-    finally:
-        log.removeHandler(handler)
-        handler.close()

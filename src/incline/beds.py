@@ -9,12 +9,12 @@ second layer (grains with z > r resting on three base grains); then attrs second
 holds its projected area share and fraction stays the base layer's.
 """
 import os
-import tempfile
 
 import numpy as np
 import xarray as xr
 from numba import njit
-from scipy.spatial import Delaunay, cKDTree
+
+from incline import output
 
 
 def make_bed(x, y, r, z=None, length=None, width=None, seed=-1):
@@ -153,6 +153,9 @@ def _second_layer(rng, x, y, z, r, length, width, r_min, r_max, share):
     plane and of every other grain. Pockets are visited in random order and filled greedily until the
     grains' projected area reaches `share` of the strip; returns (x, y, z, r) of the new grains.
     """
+    # imported here: scipy.spatial takes 0.3 s to load, and the jobs that only read a bed need none of it
+    from scipy.spatial import Delaunay, cKDTree
+
     n = x.size
     band = min(width / 2, 10 * r_max)
     low, high = y < band, y >= width - band
@@ -443,20 +446,10 @@ def _relax(x, y, r, length, width, tolerance, max_steps):
 # --- files ------------------------------------------------------------------------------------
 
 def save(bed, path):
-    """Write a bed to netCDF4 (zlib), atomically: a temporary file in the same folder, then a rename."""
-    path = os.fspath(path)
-    folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
-    handle, tmp = tempfile.mkstemp(prefix=".bed-", suffix=".nc.tmp", dir=folder)
-    os.close(handle)
-    try:
-        encoding = {name: {"zlib": True, "complevel": 4} for name in bed.data_vars}
+    """Write a bed to netCDF4 (zlib), atomically."""
+    encoding = {name: {"zlib": True, "complevel": 4} for name in bed.data_vars}
+    with output.atomic(path) as tmp:
         bed.to_netcdf(tmp, format="NETCDF4", engine="netcdf4", encoding=encoding)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
 
 
 def load(path):

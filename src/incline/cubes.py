@@ -1,17 +1,16 @@
 """A campaign's cube: its batches gathered into one dense (D, theta, Xi, ball) dataset.
 
-Public: assemble, build_to_file.
+Public: STATUS_FILL, ENCODING, assemble.
 Points missing from a non-product grid (a campaign given in V_i at several θ) are all-NaN with
 n_balls = 0. Each point keeps its first n_balls balls, so a cube never depends on batch_size.
 """
-import logging
-
 import numpy as np
 import xarray as xr
 
-from incline import provenance, records
+from incline import records
 
 STATUS_FILL = -1
+ENCODING = {"status": {"_FillValue": np.int8(STATUS_FILL)}}   # a cube's netCDF encoding beyond the defaults
 
 
 def assemble(batches, n_balls, attrs):
@@ -39,13 +38,3 @@ def assemble(batches, n_balls, attrs):
     cube.attrs.update(attrs)
     return cube
 
-
-def build_to_file(batch_paths, out_path, name, campaign, log_path):
-    """Gather a campaign's batch files into its cube and write it atomically."""
-    logging.basicConfig(filename=log_path, filemode="w", level=logging.INFO, format="%(asctime)s %(message)s")
-    batches = [xr.load_dataset(path) for path in batch_paths]
-    attrs = provenance.attrs(campaign, campaign=name, engine=campaign["engine"], bed=campaign["bed"],
-                             seed=batches[0].attrs["seed"])
-    cube = assemble(batches, campaign["n_balls"], attrs)
-    provenance.write_netcdf(cube, out_path, encoding={"status": {"_FillValue": np.int8(STATUS_FILL)}})
-    logging.info("cube %s: %s from %d batches", name, dict(cube.sizes), len(batches))

@@ -2,11 +2,31 @@
 
 Public: params, run_batch, trace.
 Settings are the config's `engines.<name>` slice, as plain builtins; this is the one place that
-knows how config keys map onto each engine's SI Params.
+knows how config keys map onto each engine's SI Params. An engine's module (and its numba kernels)
+is executed only when a job first uses it, so a dem3d batch never loads bds2d.
 """
+import importlib.util
+import sys
+
 import numpy as np
 
-from incline import bds2d, dem3d
+
+def _lazy(name):
+    """The module `name`, executed on its first attribute access (importlib.util.LazyLoader)."""
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.find_spec(name)
+    spec.loader = importlib.util.LazyLoader(spec.loader)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    parent, _, child = name.rpartition(".")
+    setattr(sys.modules[parent], child, module)
+    return module
+
+
+bds2d = _lazy("incline.bds2d")
+dem3d = _lazy("incline.dem3d")
 
 
 def params(engine, settings):
@@ -38,3 +58,13 @@ def run_batch(engine, bed, D, theta_deg, V_i, n_balls, seed, settings, progress=
     if engine == "dem3d":
         return dem3d.run_batch(bed, D, theta_deg, V_i, n_balls, seed, p, progress=progress)
     return bds2d.run_batch(line_of_bed(bed), D, theta_deg, V_i, n_balls, seed, p, progress=progress)
+
+
+def trace(engine, bed, D, theta_deg, V_i, settings, t_max, sample_dt):
+    """One trajectory (SI) launched from the sheet's edge at V_i in the middle of the strip, sampled every
+    sample_dt for at most t_max; Figs. 10-12 read it."""
+    if engine != "dem3d":
+        raise ValueError(f"engine {engine!r} has no sampled trajectories: a trace set needs engine dem3d")
+    p = params(engine, settings)
+    pos, vel, omega = dem3d.launch_state(bed, D, V_i, bed.attrs["width"] / 2, p, theta_deg)
+    return dem3d.trace(bed, D, theta_deg, pos, vel, omega, p, t_max=t_max, sample_dt=sample_dt)

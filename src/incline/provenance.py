@@ -1,12 +1,10 @@
-"""Provenance attributes and atomic netCDF output shared by every stage.
+"""Provenance attributes shared by every stage's output.
 
-Public: config_hash, attrs, write_netcdf.
+Public: config_hash, git_commit, attrs.
 """
 import hashlib
 import json
-import os
 import subprocess
-import tempfile
 from importlib import metadata
 from pathlib import Path
 
@@ -39,26 +37,3 @@ def attrs(config_slice, **extra):
     result.update(extra)
     return result
 
-
-def write_netcdf(ds, path, encoding=None):
-    """Write ds compressed, atomically: a temporary file in the target folder, then rename.
-
-    encoding: extra per-variable netCDF encoding (e.g. a _FillValue), merged over the defaults.
-
-    A job killed midway leaves only the temporary file, which no rule ever reads.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    merged = {name: {"zlib": True, "complevel": 4} for name in ds.data_vars
-              if ds[name].dtype.kind in "fiub"}
-    merged.update({name: {"_FillValue": None} for name in ds.coords if ds[name].dtype.kind == "f"})
-    for name, extra in (encoding or {}).items():
-        merged.setdefault(name, {}).update(extra)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        ds.to_netcdf(tmp, engine="netcdf4", encoding=merged)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)

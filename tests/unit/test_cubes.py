@@ -2,7 +2,7 @@
 import numpy as np
 import xarray as xr
 
-from incline import cubes, provenance, records
+from incline import cubes, output, records
 
 
 def fake_batch(D, theta, Xi, batch, size, rng):
@@ -31,7 +31,7 @@ def test_cube_is_dense_trimmed_and_padded(tmp_path):
     np.testing.assert_array_equal(cube["stop_distance"].sel(D=0.002, theta=2.0, Xi=0.002)[:4],
                                   first["stop_distance"].values)
     path = tmp_path / "cube.nc"
-    provenance.write_netcdf(cube, path, encoding={"status": {"_FillValue": np.int8(cubes.STATUS_FILL)}})
+    output.write_netcdf(cube, path, encoding=cubes.ENCODING)
     back = xr.load_dataset(path)
     assert np.isnan(back["status"].sel(D=0.003, theta=3.0, Xi=0.004)).all()
     assert set(np.unique(back["status"].values[~np.isnan(back["status"].values)])) <= {0, 1}

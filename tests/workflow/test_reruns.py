@@ -129,6 +129,28 @@ def test_editing_a_figure_module_reruns_that_figure_only(tree):
     assert planned(tree) == {("figure_fig01", "results/figures/fig01_stopping_histograms.png")}
 
 
+@pytest.mark.parametrize("module, figs", [("median_vs_theta", ("fig04", "fig05")),
+                                          ("mean_vs_runup", ("fig07", "fig09"))])
+def test_editing_a_shared_figure_module_reruns_every_figure_that_imports_it(tree, module, figs):
+    """Fig. 5 draws Fig. 4's curves and Fig. 9 uses Fig. 7's linear part: the code inputs, derived from the
+    imports, make an edit to the shared module rerun both figures and nothing else."""
+    from incline.figures import FIGURES
+    with open(tree / "src" / "incline" / "figures" / f"{module}.py", "a") as handle:
+        handle.write("\n# an edit\n")
+    assert planned(tree) == {(f"figure_{fig}", f"results/figures/{fig}_{FIGURES[fig]}.png") for fig in figs}
+
+
+def test_editing_the_ball_record_reruns_all_but_the_beds(tree):
+    """records.py is imported by both engines, the cubes and the fits: every batch, trace, cube, fit and what
+    follows reruns; the beds and their figures, which never touch a ball record, do not."""
+    with open(tree / "src" / "incline" / "records.py", "a") as handle:
+        handle.write("\n# an edit\n")
+    config = read_config(tree)
+    campaigns = set(config["campaigns"])
+    expected = set().union(*(batch_outputs(config, c) for c in campaigns))
+    assert planned(tree) == expected | trace_jobs(config) | downstream(config, campaigns, traces=True)
+
+
 def cube_targets(config):
     return [f"results/cubes/{name}.nc" for name in config["campaigns"]]
 

@@ -24,6 +24,9 @@ fit: {L0_mm: auto, n_boot: 20, seed: 3}
 figures:
   fig01: {campaign: sweep, bins: 10}
   fig03: {campaign: stoch}
+  fig04: {campaign: sweep}
+  fig05: {campaign: sweep}
+  fig07: {campaign: sweep}
   fig09: {campaign: md}
   fig10: {traces: runs}
   table1: {campaign: sweep}

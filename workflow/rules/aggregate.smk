@@ -4,10 +4,11 @@
 rule cube:
     input:
         batches=lambda w: batch_paths(w.campaign),
-        code=sources("cubes", "provenance"),
+        code=code("stages.cube"),
     output:
-        "results/cubes/{campaign}.nc",
+        cube="results/cubes/{campaign}.nc",
     params:
+        name=lambda w: w.campaign,
         campaign=lambda w: plain(config["campaigns"][w.campaign]),
     log:
         "logs/cube/{campaign}.log",
@@ -15,7 +16,7 @@ rule cube:
         "benchmarks/out/cube/{campaign}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=4000,
+        runtime=20,
     script:
         "../scripts/cube.py"

@@ -3,10 +3,11 @@
 
 rule bed:
     input:
-        code=sources("beds", "bedfile", "provenance"),
+        code=code("stages.bed"),
     output:
-        "results/beds/{bed}.nc",
+        bed="results/beds/{bed}.nc",
     params:
+        name=lambda w: w.bed,
         bed=lambda w: plain(config["beds"][w.bed]),
     log:
         "logs/bed/{bed}.log",
@@ -15,6 +16,6 @@ rule bed:
     threads: 1
     resources:
         mem_mb=1500,
-        runtime=10,
+        runtime=15,
     script:
         "../scripts/bed.py"

@@ -1,10 +1,9 @@
 # Config validation and the helpers every rule file shares: paths, grid, seeds, code dependencies.
-from pathlib import Path
-
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from incline import config as grid
+from incline.stages import deps
 
 try:
     validate(config, "../schemas/config.schema.yaml")
@@ -18,7 +17,7 @@ try:
 except grid.ConfigError as error:
     raise WorkflowError(f"config error: {error}") from None
 
-SRC = "src/incline"
+SRC = "src"
 
 wildcard_constraints:
     engine="dem3d|bds2d",
@@ -31,14 +30,10 @@ wildcard_constraints:
     batch=r"[0-9]+",
 
 
-def sources(*names):
-    """src/ modules a rule depends on, so that editing one reruns exactly the jobs that use it."""
-    return [f"{SRC}/{name}.py" for name in names]
-
-
-def engine_sources(engine):
-    private = sorted(str(p) for p in Path(SRC).glob(f"_{engine}_*.py"))
-    return sources(engine, "engines", "batches", "records", "seeds", "launch", "provenance") + private
+def code(*modules):
+    """The src/ files that incline.<modules> import, transitively, found by reading them: editing one
+    reruns exactly the jobs that use it. Name a module the code picks at run time (an engine, a plot)."""
+    return deps.code_files(*(f"incline.{m}" for m in modules), src=SRC)
 
 
 def plain(value):

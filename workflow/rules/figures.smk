@@ -1,14 +1,6 @@
 # One figure per paper figure, plus the regime map and each bed's diagnostics.
 from incline.figures import FIGURES
 
-FIGURE_DIR = Path(SRC, "figures")
-FIGURE_SHARED = sorted(str(p) for p in FIGURE_DIR.iterdir()
-                       if p.suffix in (".py", ".mplstyle") and p.stem not in (*FIGURES.values(), "baselines"))
-
-
-def figure_code(module):
-    return [str(FIGURE_DIR / f"{module}.py")] + FIGURE_SHARED + sources("figurefile")
-
 
 def figure_files(stem):
     return [f"results/figures/{stem}.{ext}" for ext in ("png", "pdf")]
@@ -23,10 +15,11 @@ def figure_targets():
 
 def figure_inputs(fig):
     options = config["figures"][fig]
+    code_files = code("stages.figure", f"figures.{FIGURES[fig]}")
     if "traces" in options:
-        return {"traces": trace_paths(options["traces"]), "code": figure_code(FIGURES[fig])}
+        return {"traces": trace_paths(options["traces"]), "code": code_files}
     name = options["campaign"]
-    return {"cube": f"results/cubes/{name}.nc", "fit": f"results/fits/{name}.nc", "code": figure_code(FIGURES[fig])}
+    return {"cube": f"results/cubes/{name}.nc", "fit": f"results/fits/{name}.nc", "code": code_files}
 
 
 # One rule per paper figure, so each output carries its own report caption (captions take no wildcards).
@@ -48,6 +41,9 @@ for fig in (f for f in config["figures"] if f != "table1"):
             f"logs/figure/{stem}.log",
         benchmark:
             f"benchmarks/out/figure/{stem}.tsv"
+        resources:
+            mem_mb=1000,
+            runtime=10,
         script:
             "../scripts/figure.py"
 
@@ -55,7 +51,7 @@ for fig in (f for f in config["figures"] if f != "table1"):
 rule regime_map:
     input:
         fits=[f"results/fits/{name}.nc" for name in config["campaigns"]],
-        code=figure_code(FIGURES["regime_map"]),
+        code=code("stages.regime_map"),
     output:
         png=report("results/figures/regime_map.png", caption="../report/regime_map.rst", category="Extra figures"),
         pdf="results/figures/regime_map.pdf",
@@ -65,6 +61,9 @@ rule regime_map:
         "logs/figure/regime_map.log",
     benchmark:
         "benchmarks/out/figure/regime_map.tsv"
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/regime_map.py"
 
@@ -72,7 +71,7 @@ rule regime_map:
 rule bed_figure:
     input:
         bed="results/beds/{bed}.nc",
-        code=figure_code(FIGURES["bed"]) + sources("bed_diagnostics"),
+        code=code("stages.bed_figure"),
     output:
         png=report("results/figures/bed_{bed}.png", caption="../report/bed.rst", category="Extra figures"),
         pdf="results/figures/bed_{bed}.pdf",
@@ -80,5 +79,8 @@ rule bed_figure:
         "logs/figure/bed_{bed}.log",
     benchmark:
         "benchmarks/out/figure/bed_{bed}.tsv"
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/bed_figure.py"

@@ -1,5 +1,4 @@
 # Fits per campaign, Table I and the scorecard against the paper's quoted values.
-FIT_CODE = sorted(str(p) for p in Path(SRC, "fit").glob("*.py")) + sources("fitfile", "provenance")
 PAPER_VALUES = "config/paper_values.yaml"
 
 
@@ -10,9 +9,9 @@ def figure_campaign(fig):
 rule fit:
     input:
         cube="results/cubes/{campaign}.nc",
-        code=FIT_CODE,
+        code=code("stages.fit"),
     output:
-        "results/fits/{campaign}.nc",
+        fit="results/fits/{campaign}.nc",
     params:
         fit=plain(config["fit"]),
     log:
@@ -21,8 +20,8 @@ rule fit:
         "benchmarks/out/fit/{campaign}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=20,
+        mem_mb=2000,
+        runtime=30,
     script:
         "../scripts/fit.py"
 
@@ -31,7 +30,7 @@ rule table1:
     input:
         fit=lambda w: f"results/fits/{figure_campaign('table1')}.nc",
         paper=PAPER_VALUES,
-        code=sources("tables", "fitfile"),
+        code=code("stages.table1"),
     output:
         csv=report("results/tables/table1.csv", caption="../report/table1.rst", category="Tables"),
         md="results/tables/table1.md",
@@ -40,6 +39,9 @@ rule table1:
         "logs/table1.log",
     benchmark:
         "benchmarks/out/table1/table1.tsv"
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/table1.py"
 
@@ -58,7 +60,7 @@ rule scorecard:
         fits=sorted(set(scored_fits().values())),
         traces=[p for name in config["traces"] for p in trace_paths(name)],
         paper=PAPER_VALUES,
-        code=sources("scorecard", "fitfile"),
+        code=code("stages.scorecard"),
     output:
         md=report("results/scorecard.md", caption="../report/scorecard.rst", category="Scorecard"),
         json="results/scorecard.json",
@@ -68,5 +70,8 @@ rule scorecard:
         "logs/scorecard.log",
     benchmark:
         "benchmarks/out/scorecard/scorecard.tsv"
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/scorecard.py"

@@ -4,11 +4,14 @@
 rule simulate:
     input:
         bed="results/beds/{bed}.nc",
-        code=lambda w: engine_sources(w.engine),
+        code=lambda w: code("stages.simulate", w.engine),
     output:
-        "results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
+        batch="results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
     params:
-        engine=lambda w: plain(grid.engine_settings(config, w.engine)),
+        engine=lambda w: w.engine,
+        bed=lambda w: w.bed,
+        point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "Xi_cm": w.Xi, "batch": int(w.batch)},
+        settings=lambda w: plain(grid.engine_settings(config, w.engine)),
         batch_size=lambda w: grid.batch_size(config, w.engine),
         seed=config["seed"],
     log:
@@ -18,7 +21,7 @@ rule simulate:
     threads: 1
     resources:
         mem_mb=800,
-        runtime=60,
+        runtime=120,
     script:
         "../scripts/simulate.py"
 
@@ -34,11 +37,13 @@ def trace_settings(w):
 rule trace:
     input:
         bed="results/beds/{bed}.nc",
-        code=lambda w: engine_sources(w.engine) + sources("traces"),
+        code=lambda w: code("stages.trace", w.engine),
     output:
-        "results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
+        trace="results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
     params:
-        engine=lambda w: plain(grid.engine_settings(config, w.engine)),
+        engine=lambda w: w.engine,
+        point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "V_i_cm_s": w.Vi},
+        settings=lambda w: plain(grid.engine_settings(config, w.engine)),
         run=trace_settings,
     log:
         "logs/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.log",
@@ -47,6 +52,6 @@ rule trace:
     threads: 1
     resources:
         mem_mb=800,
-        runtime=30,
+        runtime=60,
     script:
         "../scripts/trace.py"

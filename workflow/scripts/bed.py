@@ -1,3 +1,3 @@
-from incline import bedfile
+from incline.stages import bed
 
-bedfile.build_to_file(snakemake.params.bed, snakemake.wildcards.bed, snakemake.output[0], snakemake.log[0])
+bed.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log)

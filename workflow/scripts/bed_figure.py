@@ -1,3 +1,3 @@
-from incline import figurefile
+from incline.stages import bed_figure
 
-figurefile.bed_figure(snakemake.input.bed, snakemake.output.png, snakemake.output.pdf)
+bed_figure.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log)

@@ -1,4 +1,3 @@
-from incline import cubes
+from incline.stages import cube
 
-cubes.build_to_file(snakemake.input.batches, snakemake.output[0], snakemake.wildcards.campaign,
-                    snakemake.params.campaign, snakemake.log[0])
+cube.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log)

@@ -1,4 +1,3 @@
-from incline import figurefile
+from incline.stages import figure
 
-figurefile.paper_figure(snakemake.params.fig, dict(snakemake.input), snakemake.params.options,
-                        snakemake.output.png, snakemake.output.pdf)
+figure.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log)

@@ -1,3 +1,3 @@
-from incline import fitfile
+from incline.stages import fit
 
-fitfile.fit_to_file(snakemake.input.cube, snakemake.output[0], snakemake.params.fit, snakemake.log[0])
+fit.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log)

@@ -1,4 +1,3 @@
-from incline import figurefile
+from incline.stages import regime_map
 
-figurefile.regime_map(dict(zip(snakemake.params.campaigns, snakemake.input.fits)),
-                      snakemake.output.png, snakemake.output.pdf)
+regime_map.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log)

@@ -1,4 +1,3 @@
-from incline import fitfile
+from incline.stages import scorecard
 
-fitfile.scorecard_to_files(snakemake.params.fits, list(snakemake.input.traces), snakemake.input.paper,
-                           snakemake.output.md, snakemake.output.json)
+scorecard.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log)

@@ -1,3 +1,3 @@
-from incline import fitfile
+from incline.stages import table1
 
-fitfile.table1_to_files(snakemake.input.fit, snakemake.input.paper, dict(snakemake.output))
+table1.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log)

@@ -1,7 +1,3 @@
-from incline import traces
+from incline.stages import trace
 
-w = snakemake.wildcards
-traces.run_to_file(
-    bed_path=snakemake.input.bed, out_path=snakemake.output[0], D_mm=w.D, theta_deg=w.theta, Vi_cm_s=w.Vi,
-    settings=snakemake.params.engine, run=snakemake.params.run, log_path=snakemake.log[0],
-)
+trace.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log)

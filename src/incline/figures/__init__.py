@@ -9,11 +9,12 @@ import contextlib
 import datetime
 import importlib
 import os
-import tempfile
 from pathlib import Path
 
 import matplotlib
 import matplotlib.style
+
+from incline import output
 
 STYLE_PATH = Path(__file__).with_name("incline.mplstyle")
 
@@ -66,17 +67,8 @@ def _metadata(fmt):
 
 
 def _write_atomic(fig, path, fmt):
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            fig.savefig(handle, format=fmt, metadata=_metadata(fmt))
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(FileNotFoundError):
-            os.unlink(tmp)
-        raise
+    with output.atomic(path) as tmp, open(tmp, "wb") as handle:
+        fig.savefig(handle, format=fmt, metadata=_metadata(fmt))
 
 
 def _freeze_layout(fig):

@@ -1,0 +1,85 @@
+"""What every stage shares: its entry shape, plain arguments, and one log file per job.
+
+Public: stage, the decorator that turns body(inputs, outputs, params, log) into a stage's run();
+paths, a named input as a list of paths.
+"""
+import contextlib
+import functools
+import logging
+import os
+import time
+from pathlib import Path
+
+FORMAT = "%(asctime)s %(name)s %(levelname)s: %(message)s"
+LIBRARY = "incline"     # the root logger of every library module (they log to logging.getLogger(__name__))
+WARNINGS = "py.warnings"
+
+
+def stage(body):
+    """Make body the stage's run(inputs, outputs, params, log).
+
+    run takes the job's named files and params as mappings (or objects with items(), such as a rule's
+    named lists) and its log file as a path (or a one-element list of it). body receives plain dicts
+    (files as str or lists of str) and a logger; everything the library logs during the job, and any
+    warning, goes to the log file, which is overwritten. A failure is logged with its traceback, then
+    raised.
+    """
+    @functools.wraps(body)
+    def run(inputs, outputs, params, log):
+        inputs, outputs, params = _files(inputs), _files(outputs), dict(params.items())
+        with _job_log(_log_path(log), body.__module__) as logger:
+            logger.info("params %r", params)
+            result = body(inputs, outputs, params, logger)
+            logger.info("wrote %s", ", ".join(_flat(outputs.values())))
+            return result
+    return run
+
+
+def paths(value):
+    """A named input as a list of paths, whether it holds one file or several."""
+    return [value] if isinstance(value, str) else list(value)
+
+
+def _files(named):
+    return {key: str(value) if isinstance(value, (str, os.PathLike)) else [str(v) for v in value]
+            for key, value in named.items()}
+
+
+def _flat(values):
+    return [v for value in values for v in ([value] if isinstance(value, str) else value)]
+
+
+def _log_path(log):
+    if isinstance(log, (str, os.PathLike)):
+        return Path(log)
+    paths = list(log)
+    if len(paths) != 1:
+        raise ValueError(f"a stage writes exactly one log file, got {paths!r}")
+    return Path(paths[0])
+
+
+@contextlib.contextmanager
+def _job_log(path, name):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    handler = logging.FileHandler(path, mode="w")
+    handler.setFormatter(logging.Formatter(FORMAT))
+    loggers = [logging.getLogger(LIBRARY), logging.getLogger(WARNINGS)]
+    levels = [logger.level for logger in loggers]
+    for logger in loggers:
+        logger.addHandler(handler)
+        logger.setLevel(logging.INFO)
+    logging.captureWarnings(True)
+    log = logging.getLogger(name)
+    start = time.monotonic()
+    try:
+        yield log
+        log.info("done in %.2f s", time.monotonic() - start)
+    except BaseException:
+        log.exception("failed after %.2f s", time.monotonic() - start)
+        raise
+    finally:
+        logging.captureWarnings(False)
+        for logger, level in zip(loggers, levels):
+            logger.removeHandler(handler)
+            logger.setLevel(level)
+        handler.close()

@@ -1,0 +1,16 @@
+"""Stage bed: one rough bed, from its config entry (paper units) to a bed file (SI) with provenance.
+
+inputs: none but code; outputs: bed; params: name (the bed's), bed (the config's beds.<name>).
+"""
+from incline import beds, provenance
+from incline.stages._job import stage
+from incline.stages._units import si
+
+
+@stage
+def run(inputs, outputs, params, log):
+    settings = params["bed"]
+    bed = beds.generate(**si(settings))
+    bed.attrs.update(provenance.attrs(settings, name=params["name"]))
+    beds.save(bed, outputs["bed"])
+    log.info("bed %s: %d grains, fraction %.4f", params["name"], bed.sizes["grain"], bed.attrs["fraction"])

@@ -1,0 +1,23 @@
+"""Stage scorecard: every checked claim of the paper, ours beside the paper's, as Markdown and JSON.
+
+inputs: fits, traces, paper (config/paper_values.yaml); outputs: md, json;
+params: fits (figure id -> the fit file behind it).
+"""
+import json
+from pathlib import Path
+
+import xarray as xr
+import yaml
+
+from incline import output, scorecard
+from incline.stages._job import paths, stage
+
+
+@stage
+def run(inputs, outputs, params, log):
+    paper = yaml.safe_load(Path(inputs["paper"]).read_text())
+    fits = {fig: xr.load_dataset(path) for fig, path in params["fits"].items()}
+    traces = [xr.load_dataset(path) for path in paths(inputs.get("traces", []))]
+    markdown, record = scorecard.build(fits, traces, paper)
+    output.write_text(outputs["md"], markdown)
+    output.write_text(outputs["json"], json.dumps(record, indent=2, sort_keys=True, default=float) + "\n")

@@ -1,0 +1,99 @@
+"""The stage layer: one entry shape, paper units to SI in one place, a log per job, derived code inputs."""
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from incline.stages import deps, table1
+from incline.stages._units import si
+
+ROOT = Path(__file__).resolve().parents[2]
+DATA = ROOT / "tests" / "data"
+
+
+def test_si_drops_the_unit_and_divides_as_the_library_did():
+    settings = {"D_mm": "2", "theta_deg": "3.5", "Xi_cm": 0.3, "v_stop_cm_s": 0.1, "t_c_s": 5e-5,
+                "g_m_s2": 9.81, "L0_mm": "auto", "e_n": 0.6, "clip_normal_force": False, "seed": 7}
+    assert si(settings) == {"D": 2 / 1000, "theta": 3.5, "Xi": 0.3 / 100, "v_stop": 0.1 / 100, "t_c": 5e-5,
+                            "g": 9.81, "L0": "auto", "e_n": 0.6, "clip_normal_force": False, "seed": 7}
+
+
+def test_si_refuses_two_keys_for_one_quantity():
+    with pytest.raises(ValueError, match="D_mm"):
+        si({"D_mm": 2, "D_cm": 0.2})
+
+
+def test_a_stage_writes_its_outputs_and_a_log(tmp_path):
+    outputs = {kind: tmp_path / f"table1.{kind}" for kind in ("csv", "md", "tex")}
+    log = tmp_path / "logs" / "table1.log"
+    table1.run({"fit": DATA / "fits" / "speeds.nc", "paper": ROOT / "config" / "paper_values.yaml"},
+               outputs, {}, [log])
+    assert all(path.read_text() for path in outputs.values())
+    text = log.read_text()
+    assert "incline.stages.table1" in text and "done in" in text
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["logs", "table1.csv", "table1.md", "table1.tex"]
+
+
+def test_a_failing_stage_logs_the_traceback_and_leaves_no_output(tmp_path):
+    outputs = {kind: tmp_path / f"table1.{kind}" for kind in ("csv", "md", "tex")}
+    log = tmp_path / "table1.log"
+    with pytest.raises(FileNotFoundError):
+        table1.run({"fit": tmp_path / "missing.nc", "paper": ROOT / "config" / "paper_values.yaml"},
+                   outputs, {}, log)
+    text = log.read_text()
+    assert "failed after" in text and "Traceback" in text and "missing.nc" in text
+    assert not any(path.exists() for path in outputs.values())
+
+
+@pytest.fixture
+def at_root(monkeypatch):
+    monkeypatch.chdir(ROOT)   # the rules name code paths relative to the workflow's folder
+
+
+def test_figure_code_holds_the_modules_its_plot_imports(at_root):
+    """Fig. 5 draws with Fig. 4's curves: its code inputs hold median_vs_theta.py and the style sheet."""
+    files = deps.code_files("incline.stages.figure", "incline.figures.median_two_speeds")
+    assert "src/incline/figures/median_vs_theta.py" in files
+    assert "src/incline/figures/incline.mplstyle" in files
+    assert "src/incline/figures/stopping_histograms.py" not in files
+
+
+def test_stage_code_follows_relative_imports_and_stops_at_run_time_choices(at_root):
+    fit_files = deps.code_files("incline.stages.fit")
+    assert "src/incline/records.py" in fit_files      # through fit/campaign.py's `from ..records import`
+    simulate_files = deps.code_files("incline.stages.simulate")
+    assert "src/incline/engines.py" in simulate_files
+    assert not {"src/incline/dem3d.py", "src/incline/bds2d.py"} & set(simulate_files)  # picked by the rule
+    assert "src/incline/_dem3d_kernel.py" in deps.code_files("incline.stages.simulate", "incline.dem3d")
+
+
+def test_deps_reads_the_source_without_running_it(tmp_path):
+    package = tmp_path / "incline"
+    (package / "sub").mkdir(parents=True)
+    (package / "__init__.py").write_text("")
+    (package / "a.py").write_text("raise SystemExit('executed')\n\ndef f():\n    from incline.sub import b\n")
+    (package / "sub" / "__init__.py").write_text("")
+    (package / "sub" / "b.py").write_text("from . import c\nfrom ..d import name\nimport numpy\n")
+    (package / "sub" / "c.py").write_text("")
+    (package / "sub" / "table.csv").write_text("1\n")
+    (package / "d.py").write_text("name = 1\n")
+    (package / "unused.py").write_text("")
+    files = deps.code_files("incline.a", src=tmp_path)
+    assert files == sorted(str(tmp_path / p) for p in (
+        "incline/__init__.py", "incline/a.py", "incline/d.py", "incline/sub/__init__.py", "incline/sub/b.py",
+        "incline/sub/c.py", "incline/sub/table.csv"))
+
+
+def test_a_missing_module_is_named(at_root):
+    with pytest.raises(ModuleNotFoundError, match="incline.nowhere"):
+        deps.code_files("incline.nowhere")
+
+
+@pytest.mark.parametrize("stage", ["simulate", "trace", "cube", "fit", "table1", "scorecard", "figure"])
+def test_stage_modules_import_no_engine(stage):
+    """A stage module alone loads neither engine's kernels: each job pays only for what it uses."""
+    code = (f"import sys; import incline.stages.{stage}; "
+            "print(sorted(m for m in sys.modules if m.startswith('incline._') and m.endswith(('kernel', 'kernels'))))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
