@@ -1,11 +1,14 @@
 """The stage layer: one entry shape, paper units to SI in one place, a log per job, derived code inputs."""
+import logging
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import pytest
 
 from incline.stages import deps, table1
+from incline.stages._job import stage
 from incline.stages._units import si
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -44,6 +47,20 @@ def test_a_failing_stage_logs_the_traceback_and_leaves_no_output(tmp_path):
     text = log.read_text()
     assert "failed after" in text and "Traceback" in text and "missing.nc" in text
     assert not any(path.exists() for path in outputs.values())
+
+
+def test_library_records_and_warnings_of_a_job_go_to_its_log_and_stop_there(tmp_path):
+    @stage
+    def run(inputs, outputs, params, log):
+        logging.getLogger("incline.fit.tails").info("a library record")
+        warnings.warn("a numerical warning", RuntimeWarning)
+
+    log = tmp_path / "job.log"
+    run({}, {}, {"n_boot": 3}, log)
+    logging.getLogger("incline.fit.tails").warning("after the job")
+    text = log.read_text()
+    assert "a library record" in text and "a numerical warning" in text and "'n_boot': 3" in text
+    assert "after the job" not in text
 
 
 @pytest.fixture

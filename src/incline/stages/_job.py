@@ -69,7 +69,7 @@ def _job_log(path, name):
         logger.addHandler(handler)
         logger.setLevel(logging.INFO)
     logging.captureWarnings(True)
-    log = logging.getLogger(name)
+    log = logging.getLogger(name if name.startswith(f"{LIBRARY}.") else f"{LIBRARY}.stages.{name}")
     start = time.monotonic()
     try:
         yield log
