@@ -9,7 +9,7 @@ import pytest
 
 from incline.stages import deps, table1
 from incline.stages._job import stage
-from incline.stages._units import si
+from incline.units import si
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
@@ -81,8 +81,8 @@ def test_stage_code_follows_relative_imports_and_stops_at_run_time_choices(at_ro
     assert "src/incline/records.py" in fit_files      # through fit/campaign.py's `from ..records import`
     simulate_files = deps.code_files("incline.stages.simulate")
     assert "src/incline/engines.py" in simulate_files
-    assert not {"src/incline/dem3d.py", "src/incline/bds2d.py"} & set(simulate_files)  # picked by the rule
-    assert "src/incline/_dem3d_kernel.py" in deps.code_files("incline.stages.simulate", "incline.dem3d")
+    assert not any("dem3d" in f or "bds2d" in f for f in simulate_files)  # the rule names the engine
+    assert "src/incline/dem3d/kernel.py" in deps.code_files("incline.stages.simulate", "incline.dem3d")
 
 
 def test_deps_reads_the_source_without_running_it(tmp_path):

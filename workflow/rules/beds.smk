@@ -8,7 +8,7 @@ rule bed:
         bed="results/beds/{bed}.nc",
     params:
         name=lambda w: w.bed,
-        bed=lambda w: plain(config["beds"][w.bed]),
+        bed=lambda w: plain(grid.bed_geometry(config, w.bed)),
     log:
         "logs/bed/{bed}.log",
     benchmark:

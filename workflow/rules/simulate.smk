@@ -11,7 +11,7 @@ rule simulate:
         engine=lambda w: w.engine,
         bed=lambda w: w.bed,
         point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "Xi_cm": w.Xi, "batch": int(w.batch)},
-        settings=lambda w: plain(grid.engine_settings(config, w.engine)),
+        settings=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
         batch_size=lambda w: grid.batch_size(config, w.engine),
         seed=config["seed"],
     log:
@@ -43,7 +43,7 @@ rule trace:
     params:
         engine=lambda w: w.engine,
         point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "V_i_cm_s": w.Vi},
-        settings=lambda w: plain(grid.engine_settings(config, w.engine)),
+        settings=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
         run=trace_settings,
     log:
         "logs/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.log",

@@ -4,7 +4,7 @@
 
 inputs and outputs map names to paths (or lists of paths), params holds the rule's config slice as
 plain builtins in paper units, log is the job's log file. A stage reads its inputs, converts units
-once (stages._units), calls the library, which knows nothing of files, and writes each output
+once (incline.units), calls the library, which knows nothing of files, and writes each output
 atomically (incline.output) with its provenance. Every rule script is one call to a stage's run.
 
 Modules: bed, simulate, trace, cube, fit, table1, scorecard, figure, bed_figure, regime_map;

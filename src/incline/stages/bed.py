@@ -4,7 +4,7 @@ inputs: none but code; outputs: bed; params: name (the bed's), bed (the config's
 """
 from incline import beds, provenance
 from incline.stages._job import stage
-from incline.stages._units import si
+from incline.units import si
 
 
 @stage

@@ -6,7 +6,7 @@ import xarray as xr
 
 from incline import fit, output, provenance
 from incline.stages._job import stage
-from incline.stages._units import si
+from incline.units import si
 
 
 @stage

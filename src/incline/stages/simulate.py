@@ -6,7 +6,7 @@ The batch's random stream comes from the point as written in the path (incline.s
 """
 from incline import batches, beds, output, provenance, seeds
 from incline.stages._job import stage
-from incline.stages._units import si
+from incline.units import si
 
 
 @stage

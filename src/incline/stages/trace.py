@@ -5,7 +5,7 @@ settings (the config's engines.<engine>), run (t_max_s, sample_dt_s of the trace
 """
 from incline import beds, engines, output, provenance
 from incline.stages._job import stage
-from incline.stages._units import si
+from incline.units import si
 
 
 @stage

@@ -1,5 +1,7 @@
 """Paper units to SI, in one place: a config key (or wildcard) names its unit, si() drops it.
 
+Public: si.
+
 The config, the paths and the figures speak the paper's units (mm, cm, cm/s, degree), with the unit
 in the key's name (D_mm, Xi_cm, v_stop_cm_s, theta_deg); the library speaks SI, except that angles
 stay in degrees (DESIGN §4). So {"D_mm": "2", "theta_deg": 3.5} becomes {"D": 0.002, "theta": 3.5}.
