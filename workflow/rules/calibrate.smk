@@ -5,9 +5,6 @@ from incline.calibration import stage as calibration_stage
 
 CALIBRATION = ({c.name: c for c in calibration_candidates.candidates(config)}
                if "calibration" in config else {})
-CALIBRATION_CODE = engine_sources("dem3d") + sources(
-    "config", "calibration/__init__", "calibration/candidates", "calibration/metrics", "calibration/stage",
-    "fit/tails", "fit/survival", "fit/transition")
 
 
 def calibration_candidate(w):
@@ -35,10 +32,11 @@ def calibration_points(w):
 
 rule calibration_bed:
     input:
-        code=sources("beds", "bedfile", "provenance"),
+        code=code("stages.bed"),
     output:
-        "results/calibration/beds/{calbed}.nc",
+        bed="results/calibration/beds/{calbed}.nc",
     params:
+        name=lambda w: w.calbed,
         bed=calibration_bed_settings,
     wildcard_constraints:
         calbed="[A-Za-z][A-Za-z0-9_]*",
@@ -51,15 +49,15 @@ rule calibration_bed:
         mem_mb=1500,
         runtime=10,
     script:
-        "../scripts/calibrate_bed.py"
+        "../scripts/bed.py"
 
 
 rule calibration_point:
     input:
         bed=lambda w: calibration_bed_path(calibration_candidate(w)),
-        code=CALIBRATION_CODE,
+        code=code("stages.calibration_point", "dem3d"),
     output:
-        "results/calibration/points/{point}.nc",
+        point="results/calibration/points/{point}.nc",
     params:
         point=lambda w: plain(calibration_stage.point_params(config, calibration_candidate(w))),
     wildcard_constraints:
@@ -73,13 +71,13 @@ rule calibration_point:
         mem_mb=800,
         runtime=30,
     script:
-        "../scripts/calibrate_point.py"
+        "../scripts/calibration_point.py"
 
 
 rule calibration_gather:
     input:
         points=calibration_points,
-        code=sources("calibration/metrics", "calibration/stage", "figures/calibration_loss", "provenance"),
+        code=code("stages.calibration_gather"),
     output:
         points="results/calibration/points.nc",
         loss="results/calibration/loss.png",
@@ -93,7 +91,7 @@ rule calibration_gather:
         mem_mb=1000,
         runtime=10,
     script:
-        "../scripts/calibrate_gather.py"
+        "../scripts/calibration_gather.py"
 
 
 rule calibrate:

@@ -1,11 +1,10 @@
 # Config validation and the helpers every rule file shares: paths, grid, seeds, code dependencies.
-from pathlib import Path
-
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from incline import config as grid
 from incline.calibration import check as check_calibration
+from incline.stages import deps
 
 try:
     validate(config, "../schemas/config.schema.yaml")
@@ -20,7 +19,7 @@ try:
 except grid.ConfigError as error:
     raise WorkflowError(f"config error: {error}") from None
 
-SRC = "src/incline"
+SRC = "src"
 
 wildcard_constraints:
     engine="dem3d|bds2d",
@@ -33,20 +32,10 @@ wildcard_constraints:
     batch=r"[0-9]+",
 
 
-def sources(*names):
-    """src/ modules a rule depends on, so that editing one reruns exactly the jobs that use it.
-
-    A name that is a package (e.g. bds2d) stands for every module in it."""
-    paths = []
-    for name in names:
-        package = Path(SRC, name)
-        paths += sorted(str(p) for p in package.glob("*.py")) if package.is_dir() else [f"{SRC}/{name}.py"]
-    return paths
-
-
-def engine_sources(engine):
-    """An engine's modules (every file of its package) and the modules every batch uses."""
-    return sources(engine, "engines", "batches", "records", "seeds", "launch", "constants", "provenance")
+def code(*modules):
+    """The src/ files that incline.<modules> import, transitively, found by reading them: editing one
+    reruns exactly the jobs that use it. Name a module the code picks at run time (an engine, a plot)."""
+    return deps.code_files(*(f"incline.{m}" for m in modules), src=SRC)
 
 
 def plain(value):

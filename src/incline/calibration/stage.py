@@ -1,36 +1,35 @@
-"""The calibration stage's jobs: one candidate's simulations and score, and the gather of all of them.
+"""The calibration's work: one candidate's simulations and score, and the gather of all of them.
 
-Public: conditions, metric_conditions, point_params, run_point, run_point_to_file, gather,
-best_fragment, gather_to_files.
+Public: STATUS_FILL, conditions, metric_conditions, point_params, run_point, gather, best_fragment.
+The files are read and written by the stages calibration_point and calibration_gather.
 A point runs every condition (D, θ, X_i) its metrics need, once each: a condition two metrics share
 (θ_AB's lowest angle and K's first run-up, say) is simulated once with the larger ball count. Seeds
 come from incline.seeds keyed on (calibration seed, engine, bed, D, θ, X_i), not on the candidate:
 every candidate launches the same balls, so differences between points are the parameters', not the
 draw's (common random numbers).
 """
-import contextlib
-import datetime
 import json
 import logging
 import math
-import os
 
 import numpy as np
 import xarray as xr
 import yaml
 
-from incline import batches, beds, provenance, records
+from incline import batches, records
 from incline import config as grid
-from incline.figures import calibration_loss, save
 from incline.fit import exponential_tail, mean_trapped
-from incline.seeds import stable_key
+from incline.seeds import batch_seed, stable_key
+from incline.units import si
 
 from . import candidates as cands
 from . import metrics
 
 ENGINE = cands.ENGINE
 METRICS = ("theta_T", "theta_AB", "K")
-_STATUS_FILL = -1
+STATUS_FILL = -1
+
+log = logging.getLogger(__name__)
 
 
 def _listed(value):
@@ -93,7 +92,7 @@ def _alpha_seed(seed, condition):
 
 def _summaries(params, runs):
     """Per-condition statistics of the balls: counts, trapped fraction, L̃ ± SE, α ± SE (+ replicates)."""
-    L0 = params["L0_mm"] if params["L0_mm"] == "auto" else params["L0_mm"] / 1000
+    L0 = si({"L0_mm": params["L0_mm"]})["L0"]
     out = {name: [] for name in ("V_i", "n", "n_trapped", "n_escaped", "n_timeout", "trapped_fraction",
                                  "L_mean", "L_mean_se", "alpha", "alpha_se")}
     boots = []
@@ -124,7 +123,8 @@ def _metric(name, spec, index, summary, boots):
         # replicates over balls where α was fitted; NaN rows elsewhere, which transition_angle drops with α
         n_boot = max(boots[i].size for i in at)
         alpha_boot = np.stack([boots[i] if boots[i].size == n_boot else np.full(n_boot, np.nan) for i in at])
-        return metrics.theta_T(theta, summary["alpha"][at], summary["alpha_se"][at], float(spec["D_mm"]) / 1000,
+        D = si({"D_mm": spec["D_mm"]})["D"]
+        return metrics.theta_T(theta, summary["alpha"][at], summary["alpha_se"][at], D,
                                alpha_boot=alpha_boot if n_boot else None)
     if name == "theta_AB":
         return metrics.theta_AB(theta, summary["trapped_fraction"][at], spec.get("level", 0.5))
@@ -136,19 +136,24 @@ def _units(name):
     return {"theta_T": "degree", "theta_AB": "degree", "K": "m s-2"}[name]
 
 
-def run_point(bed, params, log):
+def _si(condition):
+    return si(dict(zip(("D_mm", "theta_deg", "Xi_cm"), condition, strict=True)))
+
+
+def run_point(bed, params):
     """The point Dataset: per-condition balls and statistics, the metrics, their terms and the loss."""
     plan = conditions(params["metrics"])
     runs = {}
     for condition, n in plan.items():
-        D, theta, Xi = condition
-        runs[condition] = batches.simulate(ENGINE, params["bed"], bed, D, theta, Xi, 0, n, params["settings"],
-                                           params["seed"], log)
+        seed = batch_seed(params["seed"], ENGINE, params["bed"], *condition, 0)
+        where = _si(condition)
+        runs[condition] = batches.simulate(ENGINE, bed, where["D"], where["theta"], where["Xi"], 0, n,
+                                           params["settings"], seed)
     summary, boots = _summaries(params, runs)
     index = {c: i for i, c in enumerate(plan)}
     n_ball = max(plan.values())
     stop = np.full((len(plan), n_ball), np.nan)
-    status = np.full((len(plan), n_ball), _STATUS_FILL, dtype=np.int8)
+    status = np.full((len(plan), n_ball), STATUS_FILL, dtype=np.int8)
     for i, balls in enumerate(runs.values()):
         n = balls.sizes["ball"]
         stop[i, :n] = balls["stop_distance"].values.ravel()
@@ -156,9 +161,9 @@ def run_point(bed, params, log):
 
     ds = xr.Dataset(coords={
         "condition": np.arange(len(plan), dtype=np.int32),
-        "D": ("condition", [float(c[0]) / 1000 for c in plan], {"units": "m", "long_name": "ball diameter"}),
-        "theta": ("condition", [float(c[1]) for c in plan], {"units": "degree", "long_name": "inclination"}),
-        "Xi": ("condition", [float(c[2]) / 100 for c in plan], {"units": "m", "long_name": "run-up"}),
+        "D": ("condition", [_si(c)["D"] for c in plan], {"units": "m", "long_name": "ball diameter"}),
+        "theta": ("condition", [_si(c)["theta"] for c in plan], {"units": "degree", "long_name": "inclination"}),
+        "Xi": ("condition", [_si(c)["Xi"] for c in plan], {"units": "m", "long_name": "run-up"}),
     })
     ds["stop_distance"] = (("condition", "ball"), stop, {"units": "m", "long_name": records.VARIABLES["stop_distance"][1]})
     ds["status"] = (("condition", "ball"), status, {k: v for k, v in records.STATUS_ATTRS.items()})
@@ -194,37 +199,8 @@ def run_point(bed, params, log):
     return ds
 
 
-@contextlib.contextmanager
-def _logged(name, log_path):
-    """A logger writing to log_path for the block; an exception is logged with its traceback, then raised."""
-    log = logging.getLogger(f"incline.calibration.{name}")
-    log.setLevel(logging.INFO)
-    handler = logging.FileHandler(log_path, mode="w")
-    handler.setFormatter(logging.Formatter("%(asctime)s %(message)s"))
-    log.addHandler(handler)
-    try:
-        yield log
-    except Exception:
-        log.exception("%s failed", name)
-        raise
-    finally:
-        log.removeHandler(handler)
-        handler.close()
-
-
-def run_point_to_file(params, bed_path, out_path, log_path):
-    """Simulate and score one candidate; write its Dataset atomically with provenance."""
-    with _logged(params["name"], log_path) as log:
-        bed = beds.load(bed_path)
-        ds = run_point(bed, params, log)
-        ds.attrs.update(provenance.attrs({"point": params, "bed_config_hash": bed.attrs.get("config_hash", "")},
-                                         seed=int(params["seed"]), engine=ENGINE, bed=params["bed"]))
-        provenance.write_netcdf(ds, out_path, encoding={"status": {"_FillValue": _STATUS_FILL}})
-
-
-def gather(paths):
-    """All points along `point`, best first by metrics.rank in a `rank` variable (1 = best)."""
-    points = [xr.load_dataset(p) for p in paths]
+def gather(points):
+    """All point Datasets along `point`, ranked by metrics.rank in a `rank` variable (1 = best)."""
     names = [ds.attrs["point"] for ds in points]
     keep = {"point", "search", "overrides", "roughness_overrides", "bed_settings", "settings", "config_hash"}
     per_point = {k: [ds.attrs[k] for ds in points] for k in keep}
@@ -281,28 +257,3 @@ def best_fragment(points, bed, run):
               f"({int(p['n_missing'])} metric(s) missing); {summary}",
               "# results/calibration/points.nc holds every point; docs/calibration.md the protocol."]
     return "\n".join(header) + "\n" + yaml.safe_dump(fragment, sort_keys=False)
-
-
-def gather_to_files(point_paths, calibration, out_nc, out_png, out_yaml, log_path):
-    """Write points.nc, loss.png and best.yaml from the point files.
-
-    calibration: the config's calibration section (its hash, with the points', names the run in best.yaml).
-    """
-    with _logged("gather", log_path) as log:
-        _gather_to_files(point_paths, calibration, out_nc, out_png, out_yaml, log)
-
-
-def _gather_to_files(point_paths, calibration, out_nc, out_png, out_yaml, log):
-    points = gather(point_paths)
-    point_hashes = sorted(str(h) for h in points["config_hash"].values)
-    points.attrs.update(provenance.attrs({"calibration": calibration, "points": point_hashes}))
-    provenance.write_netcdf(points, out_nc, encoding={"status": {"_FillValue": _STATUS_FILL, "dtype": "int8"}})
-    save(calibration_loss.plot(points, calibration["metrics"]), out_png)
-    run = {"date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
-           "config_hash": points.attrs["config_hash"], "git_commit": points.attrs["git_commit"]}
-    text = best_fragment(points, calibration["bed"], run)
-    tmp = f"{out_yaml}.tmp"
-    with open(tmp, "w") as handle:
-        handle.write(text)
-    os.replace(tmp, out_yaml)
-    log.info("%d points; best:\n%s", points.sizes["point"], text)
