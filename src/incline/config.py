@@ -21,13 +21,67 @@ def fmt(value):
 
 
 def check(config):
-    """Raise ConfigError for the first cross-reference or range the schema cannot check."""
+    """Raise ConfigError for the first value a job would reject that the schema cannot check.
+
+    Everything a bed, batch, trace or figure job raises on its settings is checked here, before any
+    job runs; what is left to run time is what only the job can know (a packing that jams, pockets
+    too few for a second layer, a contact that overlaps mid-flight)."""
+    _check_finite(config, "")
+    _check_beds(config)
+    _check_references(config)
+    _check_grids(config)
+    _check_balls(config)
+    _check_figures(config)
+    return config
+
+
+def _check_finite(value, key):
+    """NaN or an infinity anywhere: the schema lets NaN through and no engine can use either."""
+    if isinstance(value, dict):
+        for k, v in value.items():
+            _check_finite(v, f"{key}.{k}" if key else str(k))
+    elif isinstance(value, list):
+        for i, v in enumerate(value):
+            _check_finite(v, f"{key}[{i}]")
+    elif isinstance(value, float) and not math.isfinite(value):
+        raise ConfigError(f"{key} = {value!r} is not a finite number")
+
+
+# The kernel flags a ball whose overlap with a partner exceeds this share of its radius (dem3d.py).
+_MAX_OVERLAP = 0.05
+# bds2d runs below this inclination (bds2d._check).
+_BDS2D_MAX_THETA = 80.0
+# The bed diagnostics (the bed's figure) need at least this many grains.
+_MIN_GRAINS = 3
+
+
+def _check_beds(config):
+    """beds.generate's limits (and the diagnostics'), in the config's units and names."""
     for name, bed in config["beds"].items():
+        key = f"beds.{name}"
         if bed["r_min_mm"] > bed["r_max_mm"]:
-            raise ConfigError(f"beds.{name}: r_min_mm = {bed['r_min_mm']} exceeds r_max_mm = {bed['r_max_mm']}"
+            raise ConfigError(f"{key}: r_min_mm = {bed['r_min_mm']} exceeds r_max_mm = {bed['r_max_mm']}"
                               " (need r_min_mm <= r_max_mm)")
-        if bed["width_cm"] * 10 < 4 * bed["r_max_mm"]:
-            raise ConfigError(f"beds.{name}.width_cm = {bed['width_cm']} is narrower than two grains")
+        two_grains_cm = 4 * bed["r_max_mm"] / 10
+        if bed["width_cm"] < two_grains_cm:
+            raise ConfigError(f"{key}.width_cm = {bed['width_cm']} is narrower than two grains"
+                              f" (need width_cm >= 4 r_max_mm = {two_grains_cm:g} cm)")
+        if bed["length_cm"] < two_grains_cm:
+            raise ConfigError(f"{key}.length_cm = {bed['length_cm']} is shorter than two grains"
+                              f" (need length_cm >= 4 r_max_mm = {two_grains_cm:g} cm)")
+        jitter = bed.get("height_jitter_mm", 0.0)
+        if jitter > bed["r_min_mm"]:
+            raise ConfigError(f"{key}.height_jitter_mm = {jitter} exceeds r_min_mm = {bed['r_min_mm']}"
+                              " (a grain sinks by up to the jitter; its centre must stay at or above the base)")
+        # Each grain covers at most pi r_max^2 and the radii cover fraction × area exactly (beds._radii),
+        # so this many grains at least are drawn (a monodisperse bed rounds: 2.5 rounds up to 3).
+        floor = bed["fraction"] * bed["length_cm"] * bed["width_cm"] * 100 / (math.pi * bed["r_max_mm"] ** 2)
+        if floor < _MIN_GRAINS:
+            raise ConfigError(f"{key}: fraction x length_cm x width_cm holds only {floor:.3g} grains of r_max_mm"
+                              f" (need at least {_MIN_GRAINS}: raise fraction, length_cm or width_cm)")
+
+
+def _check_references(config):
     for section in ("campaigns", "traces"):
         for name, entry in config[section].items():
             if entry["engine"] not in config["engines"]:
@@ -36,13 +90,95 @@ def check(config):
             if entry["bed"] not in config["beds"]:
                 raise ConfigError(f"{section}.{name}.bed = {entry['bed']!r} is not a configured bed"
                                   f" (have: {', '.join(config['beds'])})")
+
+
+def _check_grids(config):
+    """Every grid value has a plain-decimal path name, and no two values of a list share one."""
     for name, entry in config["campaigns"].items():
         if "V_i_cm_s" in entry and config["engines"][entry["engine"]].get("g_m_s2", 9.81) <= 0:
             raise ConfigError(f"campaigns.{name}.V_i_cm_s needs gravity to set a run-up: "
                               f"engines.{entry['engine']}.g_m_s2 must be > 0")
         for key, values in entry.items():
-            if isinstance(values, list) and len({fmt(v) for v in values}) != len(values):
-                raise ConfigError(f"campaigns.{name}.{key}: two values are equal to six significant digits")
+            if isinstance(values, list):
+                texts = [_fmt_at(f"campaigns.{name}.{key}", v) for v in values]
+                if len(set(texts)) != len(values):
+                    raise ConfigError(f"campaigns.{name}.{key}: two values are equal to six significant digits")
+        if "V_i_cm_s" in entry:
+            g = config["engines"][entry["engine"]].get("g_m_s2", 9.81)
+            for theta in entry["theta_deg"]:
+                for v in entry["V_i_cm_s"]:
+                    _fmt_at(f"campaigns.{name}.V_i_cm_s ({v} cm/s at {theta} deg, as a run-up X_i in cm)",
+                            100 * runup_from_speed(v / 100, theta, g))
+    for name, entry in config["traces"].items():
+        for key in ("D_mm", "theta_deg", "V_i_cm_s"):
+            for v in entry[key] if isinstance(entry[key], list) else [entry[key]]:
+                _fmt_at(f"traces.{name}.{key}", v)
+
+
+def _fmt_at(key, value):
+    try:
+        return fmt(value)
+    except ConfigError as error:
+        raise ConfigError(f"{key}: {error}") from None
+
+
+def _balls(config):
+    """(key, engine, bed name, D in mm, smallest theta in degrees) of every campaign and trace set."""
+    for section in ("campaigns", "traces"):
+        for name, entry in config[section].items():
+            D = entry["D_mm"] if isinstance(entry["D_mm"], list) else [entry["D_mm"]]
+            theta = entry["theta_deg"] if isinstance(entry["theta_deg"], list) else [entry["theta_deg"]]
+            yield f"{section}.{name}", entry["engine"], entry["bed"], D, theta
+
+
+def _check_balls(config):
+    """The ball against its bed and its engine's limits."""
+    if "bds2d" in config["engines"] and config["engines"]["bds2d"].get("g_m_s2", 9.81) <= 0:
+        raise ConfigError(f"engines.bds2d.g_m_s2 = {config['engines']['bds2d']['g_m_s2']}: the 2D model"
+                          " needs gravity > 0")
+    for key, engine, bed_name, D_list, theta_list in _balls(config):
+        bed = config["beds"][bed_name]
+        if engine == "dem3d":
+            _check_dem3d_ball(config["engines"]["dem3d"], key, bed_name, bed, D_list)
+        else:
+            _check_bds2d_ball(key, bed_name, bed, D_list, theta_list)
+
+
+def _check_dem3d_ball(settings, key, bed_name, bed, D_list):
+    # The strip is periodic across the slope. A grain touches the ball only within R + r_max of its
+    # centre (across the slope), so with width > D + 2 r_max no grain can touch it from both sides
+    # at once (as a grain and its periodic image): each ball meets each grain once, and the row of
+    # ball images one width apart never overlaps or shares a grain.
+    width_mm = 10 * bed["width_cm"]
+    for D in D_list:
+        if width_mm <= D + 2 * bed["r_max_mm"]:
+            raise ConfigError(f"{key}.D_mm = {D} is too large for beds.{bed_name}.width_cm = {bed['width_cm']}:"
+                              " the strip is periodic across the slope, and a ball must not reach a grain and"
+                              f" its periodic image (need width > D + 2 r_max = {D + 2 * bed['r_max_mm']:g} mm)")
+    if settings["contact_law"] == "linear":
+        # At rest on one contact a linear spring sinks m g / k = g t_c^2 / (pi^2 + ln^2 e_n), whatever
+        # the mass; past the kernel's overlap limit every ball that comes to rest is an error.
+        sag_mm = 1000 * settings.get("g_m_s2", 9.81) * settings["t_c_s"] ** 2 / (
+            math.pi ** 2 + math.log(settings["e_n"]) ** 2)
+        D = min(D_list)
+        if sag_mm >= _MAX_OVERLAP * D / 2:
+            raise ConfigError(f"engines.dem3d.t_c_s = {settings['t_c_s']} is too soft for {key}.D_mm = {D}:"
+                              f" a ball at rest sinks {sag_mm:.3g} mm, beyond the kernel's overlap limit of"
+                              f" {_MAX_OVERLAP:g} R = {_MAX_OVERLAP * D / 2:.3g} mm (shorten t_c_s)")
+
+
+def _check_bds2d_ball(key, bed_name, bed, D_list, theta_list):
+    grains = bed["r_min_mm"] + bed["r_max_mm"]
+    for D in D_list:
+        if D / 2 <= grains:
+            raise ConfigError(f"{key}.D_mm = {D}: the 2D model's disk must be larger than the grains of"
+                              f" beds.{bed_name} (need D/2 > r_min_mm + r_max_mm = {grains:g} mm)")
+    for theta in theta_list:
+        if theta >= _BDS2D_MAX_THETA:
+            raise ConfigError(f"{key}.theta_deg = {theta}: the 2D model runs below {_BDS2D_MAX_THETA:g} degrees")
+
+
+def _check_figures(config):
     for figure, options in config["figures"].items():
         for key, section in (("campaign", "campaigns"), ("traces", "traces")):
             if key in options and options[key] not in config[section]:
@@ -50,7 +186,6 @@ def check(config):
                                   f" (have: {', '.join(config[section]) or 'none'})")
         if not ({"campaign", "traces"} & set(options)):
             raise ConfigError(f"figures.{figure}: needs a 'campaign' or 'traces' key")
-    return config
 
 
 def runups_cm(campaign, theta_deg, g):

@@ -51,7 +51,7 @@ def test_sigkill_mid_batch_then_rerun_completes(tiny):
 
 def test_engine_error_fails_the_job_naming_point_and_ball(tiny):
     config = read_config(tiny)
-    config["engines"]["dem3d"]["t_c_s"] = 0.01  # so soft that the ball sinks past 5% of R
+    config["engines"]["dem3d"]["t_c_s"] = 0.006  # soft: at rest a ball sinks 3.5% of R, an impact overlaps past 5%
     write_config(tiny, config)
     result = snakemake(tiny, "--cores", "1", "results/cubes/sweep.nc", check=False)
     assert result.returncode != 0

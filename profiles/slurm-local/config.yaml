@@ -1,0 +1,19 @@
+# Overlay on profiles/slurm for the one-node cluster that tools/slurm-up.sh starts (no accounting):
+#   snakemake --profile profiles/slurm --workflow-profile profiles/slurm-local
+# A workflow profile overrides the profile it is given with, key by key.
+# Without slurmdbd, `sacct` cannot see jobs: the plugin reads their states from squeue, which keeps
+# finished jobs for MinJobAge (an hour on that cluster; the plugin needs >= 3 × the first check delay).
+slurm-status-command: squeue
+slurm-init-seconds-before-status-checks: 2
+# One node with few CPUs: every job there is short, so poll often.
+max-status-checks-per-second: 2
+jobs: 8
+# Also the most CPUs one group job asks for: a group's parallel layers beyond it run in series.
+cores: 2
+latency-wait: 10
+# No account on that cluster; its one partition is called `local`.
+default-resources:
+  slurm_partition: "local"
+  mem_mb: 1000
+  runtime: 30
+  cpus_per_task: 1
