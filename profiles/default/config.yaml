@@ -4,3 +4,7 @@ printshellcmds: true
 keep-going: false
 rerun-incomplete: true
 latency-wait: 5
+# Snakemake reruns a job whose input is newer than its output unless the input's checksum equals the
+# one recorded when the job last ran; it checksums only files below this size (default 1 MB, less
+# than a default bed). So a file rewritten with the same bytes (e.g. by `--force`) reruns nothing.
+max-checksum-file-size: 256MB

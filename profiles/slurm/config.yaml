@@ -6,6 +6,8 @@ jobs: 200
 latency-wait: 60
 rerun-incomplete: true
 retries: 1
+# A file rewritten with the same bytes reruns nothing (see profiles/default).
+max-checksum-file-size: 256MB
 default-resources:
   slurm_account: "your_account"
   slurm_partition: "standard"

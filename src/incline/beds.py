@@ -16,6 +16,8 @@ import xarray as xr
 from numba import njit
 from scipy.spatial import Delaunay, cKDTree
 
+from incline import inputs
+
 
 def make_bed(x, y, r, z=None, length=None, width=None, seed=-1):
     """A bed from explicit grains. z defaults to r (grains resting on the base).
@@ -461,8 +463,4 @@ def save(bed, path):
 
 def load(path):
     """Read a bed written by save, fully into memory (the file is closed on return)."""
-    path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise FileNotFoundError(f"beds.load: no bed file at {path!r}")
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        return ds.load()
+    return inputs.load_netcdf(path, "bed", ("x", "y", "z", "r"))

@@ -1,12 +1,14 @@
 """The pipeline's config, read as plain dicts: checks the schema cannot express, and the grid.
 
-Public: ConfigError, check, fmt, campaign_points, trace_points, batch_size, batch_count, engine_settings.
+Public: ConfigError, check, fmt, bed_file, campaign_points, trace_points, batch_size, batch_count,
+engine_settings.
 Points are tuples of canonical strings (D in mm, θ in degrees, X_i in cm), exactly as they appear
 in result paths, so the Snakemake rules and the library agree on every file name.
 """
 import math
 
 from incline.launch import runup_from_speed
+from incline.provenance import config_hash
 
 class ConfigError(ValueError):
     """A config value the pipeline cannot run with; the message names the key."""
@@ -193,6 +195,22 @@ def runups_cm(campaign, theta_deg, g):
     if "Xi_cm" in campaign:
         return [fmt(x) for x in campaign["Xi_cm"]]
     return [fmt(100 * runup_from_speed(v / 100, theta_deg, g)) for v in campaign["V_i_cm_s"]]
+
+
+def bed_file(config, name):
+    """A bed's file, named by a hash of its generator settings: results/beds/<name>-<key>.nc.
+
+    An edit to the entry names another file, so a bed job that fails on the edit writes (and, failing,
+    deletes) that one: the good bed and Snakemake's record of it stay, and undoing the edit plans nothing.
+    Per-bed contact properties (`contact`) do not shape the grains and are left out of the key."""
+    entry = {**_BED_DEFAULTS, **config["beds"][name]}   # a default spelled out or left out: one name
+    settings = {key: float(value) if isinstance(value, (int, float)) else value   # 50 and 50.0 alike
+                for key, value in entry.items() if key != "contact"}
+    return f"results/beds/{name}-{config_hash(settings)[:BED_KEY_LENGTH]}.nc"
+
+
+BED_KEY_LENGTH = 10
+_BED_DEFAULTS = {"height_jitter_mm": 0.0, "second_layer_fraction": 0.0}   # as in the config schema
 
 
 def campaign_points(config, name):

@@ -9,9 +9,10 @@ import logging
 import numpy as np
 import xarray as xr
 
-from incline import provenance, records
+from incline import inputs, provenance, records
 
 STATUS_FILL = -1
+BATCH_VARIABLES = ("D", "theta", "Xi", "V_i", "status", *records.VARIABLES)
 
 
 def assemble(batches, n_balls, attrs):
@@ -43,7 +44,7 @@ def assemble(batches, n_balls, attrs):
 def build_to_file(batch_paths, out_path, name, campaign, log_path):
     """Gather a campaign's batch files into its cube and write it atomically."""
     logging.basicConfig(filename=log_path, filemode="w", level=logging.INFO, format="%(asctime)s %(message)s")
-    batches = [xr.load_dataset(path) for path in batch_paths]
+    batches = [inputs.load_netcdf(path, "batch", BATCH_VARIABLES) for path in batch_paths]
     attrs = provenance.attrs(campaign, campaign=name, engine=campaign["engine"], bed=campaign["bed"],
                              seed=batches[0].attrs["seed"])
     cube = assemble(batches, campaign["n_balls"], attrs)

@@ -14,6 +14,7 @@ import yaml
 
 ROOT = Path(__file__).resolve().parents[2]
 COPIED = ("Snakefile", "workflow", "config", "profiles", "src")
+TINY = Path(__file__).with_name("tiny.yaml")
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 
 
@@ -47,7 +48,7 @@ def planned(workdir, *targets):
         if match:
             rule = match.group(1)
         elif rule and line.strip().startswith("output:"):
-            jobs.add((rule, line.split(":", 1)[1].strip().split(",")[0]))
+            jobs.add((rule, line.split(":", 1)[1].strip().split(",")[0].split(" (")[0]))  # drop "(update)"
             rule = None
     if not jobs and "Nothing to be done" not in out:
         raise AssertionError(f"could not parse the dry run:\n{out[-3000:]}")
@@ -65,3 +66,24 @@ def write_config(workdir, config):
 @pytest.fixture
 def workflow_copy(tmp_path):
     return copy_workflow(tmp_path / "wf")
+
+
+def tiny_copy(dest):
+    """A private copy of the workflow with the tiny config as its config."""
+    workdir = copy_workflow(dest)
+    shutil.copy(TINY, workdir / "config" / "config.yaml")
+    return workdir
+
+
+@pytest.fixture(scope="session")
+def tiny_finished(tmp_path_factory):
+    """The tiny workflow, run to the end once with `--cores 2` (shared: treat it as read-only)."""
+    workdir = tiny_copy(tmp_path_factory.mktemp("finished") / "wf")
+    snakemake(workdir, "--cores", "2")
+    return workdir
+
+
+@pytest.fixture
+def tree(tiny_finished, tmp_path):
+    """A private copy of the finished tiny tree (mtimes and .snakemake metadata kept)."""
+    return Path(shutil.copytree(tiny_finished, tmp_path / "wf", symlinks=True))

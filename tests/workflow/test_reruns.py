@@ -3,31 +3,13 @@
 One real run of the tiny config; each test edits a copy of the finished tree and compares the jobs
 `snakemake -n` plans with the exact set the edit should touch.
 """
-import shutil
-from pathlib import Path
-
 import pytest
-import yaml
 
-from conftest import copy_workflow, planned, read_config, snakemake, write_config
+from incline.config import bed_file
+
+from conftest import planned, read_config, snakemake, tiny_copy, write_config
 
 pytestmark = pytest.mark.slow
-TINY = Path(__file__).with_name("tiny.yaml")
-
-
-@pytest.fixture(scope="module")
-def finished(tmp_path_factory):
-    """The tiny workflow, run to the end once."""
-    workdir = copy_workflow(tmp_path_factory.mktemp("finished") / "wf")
-    shutil.copy(TINY, workdir / "config" / "config.yaml")
-    snakemake(workdir, "--cores", "2")
-    return workdir
-
-
-@pytest.fixture
-def tree(finished, tmp_path):
-    """A private copy of the finished tree (mtimes and .snakemake metadata kept)."""
-    return Path(shutil.copytree(finished, tmp_path / "wf", symlinks=True))
 
 
 def batch_outputs(config, campaign, batches=None):
@@ -109,7 +91,7 @@ def test_editing_a_bed_reruns_that_bed_and_what_stands_on_it(tree):
     config["beds"]["sand"]["height_jitter_mm"] = 0.05
     write_config(tree, config)
     campaigns = {name for name, c in config["campaigns"].items() if c["bed"] == "sand"}
-    expected = {("bed", "results/beds/sand.nc"), ("bed_figure", "results/figures/bed_sand.png")}
+    expected = {("bed", bed_file(config, "sand")), ("bed_figure", "results/figures/bed_sand.png")}
     expected |= set().union(*(batch_outputs(config, c) for c in campaigns))
     assert planned(tree) == expected | downstream(config, campaigns)
 
@@ -133,20 +115,19 @@ def cube_targets(config):
     return [f"results/cubes/{name}.nc" for name in config["campaigns"]]
 
 
-def test_fresh_run_on_one_core_and_one_thread_gives_identical_cubes(finished, tmp_path):
+def test_fresh_run_on_one_core_and_one_thread_gives_identical_cubes(tiny_finished, tmp_path):
     """Same config and seed: identical cubes, whatever the job order, core count or numba threads."""
     import os
     import subprocess
     import sys
     import xarray as xr
-    workdir = copy_workflow(tmp_path / "wf")
-    shutil.copy(TINY, workdir / "config" / "config.yaml")
+    workdir = tiny_copy(tmp_path / "wf")
     config = read_config(workdir)
     env = dict(os.environ, NUMBA_NUM_THREADS="1")
     subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", *cube_targets(config)],
                    cwd=workdir, env=env, check=True, capture_output=True)
     for target in cube_targets(config):
-        ours, theirs = (xr.load_dataset(root / target) for root in (workdir, finished))
+        ours, theirs = (xr.load_dataset(root / target) for root in (workdir, tiny_finished))
         for cube in (ours, theirs):
             cube.attrs.pop("git_commit")  # provenance: other commits may land between the two runs
         xr.testing.assert_identical(ours, theirs)

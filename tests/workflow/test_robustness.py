@@ -1,29 +1,26 @@
 """A killed batch never counts as done, and an engine failure fails its job loudly."""
 import os
 import re
-import shutil
 import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pytest
 import xarray as xr
 
-from conftest import copy_workflow, read_config, snakemake, write_config
+from incline.config import bed_file
+
+from conftest import read_config, snakemake, tiny_copy, write_config
 
 pytestmark = pytest.mark.slow
-TINY = Path(__file__).with_name("tiny.yaml")
 BATCH = "results/sims/dem3d/sand/D2/theta3.5/Xi0.2/batch0.nc"
 LOG = "logs/simulate/dem3d/sand/D2_theta3.5_Xi0.2_b0.log"
 
 
 @pytest.fixture
 def tiny(tmp_path):
-    workdir = copy_workflow(tmp_path / "wf")
-    shutil.copy(TINY, workdir / "config" / "config.yaml")
-    return workdir
+    return tiny_copy(tmp_path / "wf")
 
 
 def test_sigkill_mid_batch_then_rerun_completes(tiny):
@@ -31,7 +28,7 @@ def test_sigkill_mid_batch_then_rerun_completes(tiny):
     config["batch_size"] = 60
     config["engines"]["dem3d"]["t_max_s"] = 3.0
     write_config(tiny, config)
-    snakemake(tiny, "--cores", "1", "results/beds/sand.nc")
+    snakemake(tiny, "--cores", "1", bed_file(config, "sand"))
     job = subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "1", BATCH], cwd=tiny,
                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     deadline = time.monotonic() + 120

@@ -5,13 +5,13 @@ rule bed:
     input:
         code=sources("beds", "bedfile", "provenance"),
     output:
-        "results/beds/{bed}.nc",
+        "results/beds/{bed}-{bed_key}.nc",
     params:
-        bed=lambda w: plain(config["beds"][w.bed]),
+        bed=bed_settings,
     log:
-        "logs/bed/{bed}.log",
+        "logs/bed/{bed}-{bed_key}.log",
     benchmark:
-        "benchmarks/out/bed/{bed}.tsv"
+        "benchmarks/out/bed/{bed}-{bed_key}.tsv"
     threads: 1
     resources:
         mem_mb=1500,

@@ -23,6 +23,7 @@ SRC = "src/incline"
 wildcard_constraints:
     engine="dem3d|bds2d",
     bed="[A-Za-z][A-Za-z0-9_]*",
+    bed_key=f"[0-9a-f]{{{grid.BED_KEY_LENGTH}}}",
     campaign="[A-Za-z][A-Za-z0-9_]*",
     D=r"[0-9]+(\.[0-9]+)?",
     theta=r"[0-9]+(\.[0-9]+)?",
@@ -54,6 +55,14 @@ def plain(value):
     return float(value)
 
 
+def bed_settings(w):
+    """The config entry of the bed file asked for; an old key (another version of the entry) is an error."""
+    if f"results/beds/{w.bed}-{w.bed_key}.nc" != grid.bed_file(config, w.bed):
+        raise WorkflowError(f"results/beds/{w.bed}-{w.bed_key}.nc is not the file of the configured beds.{w.bed}"
+                            f" ({grid.bed_file(config, w.bed)})")
+    return plain(config["beds"][w.bed])
+
+
 def batch_paths(name):
     """Every batch file a campaign needs."""
     c = config["campaigns"][name]
@@ -70,7 +79,7 @@ def trace_paths(name):
 
 def final_targets():
     return (
-        [f"results/beds/{bed}.nc" for bed in config["beds"]]
+        [grid.bed_file(config, bed) for bed in config["beds"]]
         + [f"results/cubes/{name}.nc" for name in config["campaigns"]]
         + [f"results/fits/{name}.nc" for name in config["campaigns"]]
         + [p for name in config["traces"] for p in trace_paths(name)]

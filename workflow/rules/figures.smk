@@ -71,7 +71,7 @@ rule regime_map:
 
 rule bed_figure:
     input:
-        bed="results/beds/{bed}.nc",
+        bed=lambda w: grid.bed_file(config, w.bed),
         code=figure_code(FIGURES["bed"]) + sources("bed_diagnostics"),
     output:
         png=report("results/figures/bed_{bed}.png", caption="../report/bed.rst", category="Extra figures"),

@@ -3,7 +3,7 @@
 
 rule simulate:
     input:
-        bed="results/beds/{bed}.nc",
+        bed=lambda w: grid.bed_file(config, w.bed),
         code=lambda w: engine_sources(w.engine),
     output:
         "results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
@@ -33,7 +33,7 @@ def trace_settings(w):
 
 rule trace:
     input:
-        bed="results/beds/{bed}.nc",
+        bed=lambda w: grid.bed_file(config, w.bed),
         code=lambda w: engine_sources(w.engine) + sources("traces"),
     output:
         "results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
