@@ -1,7 +1,7 @@
 """The pipeline's config, read as plain dicts: checks the schema cannot express, and the grid.
 
 Public: ConfigError, check, fmt, bed_file, campaign_points, trace_points, batch_size, batch_count,
-engine_settings.
+bed_geometry, engine_settings.
 Points are tuples of canonical strings (D in mm, θ in degrees, X_i in cm), exactly as they appear
 in result paths, so the Snakemake rules and the library agree on every file name.
 """
@@ -9,6 +9,10 @@ import math
 
 from incline.launch import runup_from_speed
 from incline.provenance import config_hash
+
+# the contact properties a bed may set for each engine (beds.<name>.contact)
+ENGINE_CONTACT_KEYS = {"dem3d": ("e_n", "mu", "mu_roll", "roll_lever"), "bds2d": ("e_n", "mu")}
+
 
 class ConfigError(ValueError):
     """A config value the pipeline cannot run with; the message names the key."""
@@ -49,7 +53,7 @@ def _check_finite(value, key):
         raise ConfigError(f"{key} = {value!r} is not a finite number")
 
 
-# The kernel flags a ball whose overlap with a partner exceeds this share of its radius (dem3d.py).
+# The kernel flags a ball whose overlap with a partner exceeds this share of its radius (dem3d.api).
 _MAX_OVERLAP = 0.05
 # bds2d runs below this inclination (bds2d._check).
 _BDS2D_MAX_THETA = 80.0
@@ -86,6 +90,12 @@ def _check_beds(config):
 def _check_references(config):
     for section in ("campaigns", "traces"):
         for name, entry in config[section].items():
+            unknown = sorted(set(config["beds"].get(entry["bed"], {}).get("contact", {}))
+                             - set(ENGINE_CONTACT_KEYS.get(entry["engine"], ())))
+            if unknown:
+                raise ConfigError(f"beds.{entry['bed']}.contact.{unknown[0]} is not a contact property of "
+                                  f"{entry['engine']} (used by {section}.{name}); it has: "
+                                  f"{', '.join(ENGINE_CONTACT_KEYS.get(entry['engine'], ()))}")
             if entry["engine"] not in config["engines"]:
                 raise ConfigError(f"{section}.{name}.engine = {entry['engine']!r} is not a configured engine"
                                   f" (have: {', '.join(config['engines'])})")
@@ -141,7 +151,7 @@ def _check_balls(config):
     for key, engine, bed_name, D_list, theta_list in _balls(config):
         bed = config["beds"][bed_name]
         if engine == "dem3d":
-            _check_dem3d_ball(config["engines"]["dem3d"], key, bed_name, bed, D_list)
+            _check_dem3d_ball(engine_settings(config, "dem3d", bed_name), key, bed_name, bed, D_list)
         else:
             _check_bds2d_ball(key, bed_name, bed, D_list, theta_list)
 
@@ -164,7 +174,8 @@ def _check_dem3d_ball(settings, key, bed_name, bed, D_list):
             math.pi ** 2 + math.log(settings["e_n"]) ** 2)
         D = min(D_list)
         if sag_mm >= _MAX_OVERLAP * D / 2:
-            raise ConfigError(f"engines.dem3d.t_c_s = {settings['t_c_s']} is too soft for {key}.D_mm = {D}:"
+            raise ConfigError(f"engines.dem3d.t_c_s = {settings['t_c_s']} is too soft for {key}.D_mm = {D}"
+                              f" (e_n = {settings['e_n']} on beds.{bed_name}):"
                               f" a ball at rest sinks {sag_mm:.3g} mm, beyond the kernel's overlap limit of"
                               f" {_MAX_OVERLAP:g} R = {_MAX_OVERLAP * D / 2:.3g} mm (shorten t_c_s)")
 
@@ -202,10 +213,10 @@ def bed_file(config, name):
 
     An edit to the entry names another file, so a bed job that fails on the edit writes (and, failing,
     deletes) that one: the good bed and Snakemake's record of it stay, and undoing the edit plans nothing.
-    Per-bed contact properties (`contact`) do not shape the grains and are left out of the key."""
-    entry = {**_BED_DEFAULTS, **config["beds"][name]}   # a default spelled out or left out: one name
+    The key hashes bed_geometry: per-bed contact properties do not shape the grains."""
+    entry = {**_BED_DEFAULTS, **bed_geometry(config, name)}   # a default spelled out or left out: one name
     settings = {key: float(value) if isinstance(value, (int, float)) else value   # 50 and 50.0 alike
-                for key, value in entry.items() if key != "contact"}
+                for key, value in entry.items()}
     return f"results/beds/{name}-{config_hash(settings)[:BED_KEY_LENGTH]}.nc"
 
 
@@ -229,9 +240,20 @@ def batch_size(config, engine):
     return config["engines"][engine].get("batch_size", config["batch_size"])
 
 
-def engine_settings(config, engine):
-    """An engine's physics settings: its config slice without the batch size."""
-    return {key: value for key, value in config["engines"][engine].items() if key != "batch_size"}
+def bed_geometry(config, name):
+    """A bed's generator settings: its config slice without its contact properties, so that a contact
+    edit reruns the simulations on the bed but not the bed itself."""
+    return {key: value for key, value in config["beds"][name].items() if key != "contact"}
+
+
+def engine_settings(config, engine, bed=None):
+    """An engine's physics settings for balls on `bed`: its config slice without the batch size, with
+    the bed's own contact properties (`beds.<bed>.contact`) overriding the engine's: the glued sand and
+    the MD's plane of 1 mm grains are different materials."""
+    settings = {key: value for key, value in config["engines"][engine].items() if key != "batch_size"}
+    if bed is not None:
+        settings.update(config["beds"][bed].get("contact", {}))
+    return settings
 
 
 def batch_count(n_balls, batch_size):

@@ -60,7 +60,7 @@ def bed_settings(w):
     if f"results/beds/{w.bed}-{w.bed_key}.nc" != grid.bed_file(config, w.bed):
         raise WorkflowError(f"results/beds/{w.bed}-{w.bed_key}.nc is not the file of the configured beds.{w.bed}"
                             f" ({grid.bed_file(config, w.bed)})")
-    return plain(config["beds"][w.bed])
+    return plain(grid.bed_geometry(config, w.bed))
 
 
 def batch_paths(name):
