@@ -97,7 +97,7 @@ def test_editing_a_bed_reruns_that_bed_and_what_stands_on_it(tree):
 
 
 def test_editing_the_dem3d_source_reruns_dem3d_work_only(tree):
-    with open(tree / "src" / "incline" / "dem3d.py", "a") as handle:
+    with open(tree / "src" / "incline" / "dem3d" / "contact.py", "a") as handle:
         handle.write("\n# an edit\n")
     config = read_config(tree)
     campaigns = dem3d_campaigns(config)

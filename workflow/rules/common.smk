@@ -38,8 +38,10 @@ def sources(*names):
 
 
 def engine_sources(engine):
+    package = sorted(str(p) for p in Path(SRC, engine).glob("*.py"))   # an engine may be a package (dem3d)
     private = sorted(str(p) for p in Path(SRC).glob(f"_{engine}_*.py"))
-    return sources(engine, "engines", "batches", "records", "seeds", "launch", "provenance") + private
+    single = [] if package else sources(engine)
+    return single + package + sources("engines", "batches", "records", "seeds", "launch", "provenance") + private
 
 
 def plain(value):
