@@ -37,6 +37,9 @@ def test_a_bed_rebuilt_with_the_same_bytes_reruns_none_of_its_consumers(tree):
     snakemake(tree, "--cores", "1", "--force", bed)
     assert (tree / bed).read_bytes() == before   # same config and seed: the same file, byte for byte
     assert planned(tree) == set()
+    # What does it: checksums. Below the bed's size (as Snakemake's 1 MB default is below a default bed's)
+    # the newer bed counts as changed and replans everything on it.
+    assert "simulate" in {rule for rule, _ in planned(tree, "--max-checksum-file-size", "1KB")}
 
 
 def test_a_bed_edit_reruns_everything_on_that_bed(tree):
