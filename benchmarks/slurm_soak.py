@@ -1,6 +1,7 @@
 """Soak of the executor: 100 tiny simulation jobs, two of them killed at random mid-run, then a rerun.
 
     python benchmarks/slurm_soak.py [--executor auto|slurm|local] [--points 10] [--batches 10] [--seed 1]
+                                    [--folder DIR]   (keep the runs there; a finished reference is reused)
 
 Through the local Slurm of tools/slurm-up.sh (`--profile profiles/slurm --workflow-profile
 profiles/slurm-local`, one Slurm job per batch), or Snakemake's default executor where Slurm is absent.
@@ -12,7 +13,6 @@ Prints one table: job counts, wall times, what was killed, what the rerun ran, a
 """
 import argparse
 import random
-import re
 import shutil
 import subprocess
 import sys
@@ -116,8 +116,15 @@ def kill_local_job(process):
 
 def soak_run(workdir, args, executor, kills, rng, done_before_kill):
     """Run with --keep-going, killing `kills` running simulation jobs once `done_before_kill` batches exist."""
-    process = subprocess.Popen(snakemake(workdir, *args), cwd=workdir, stdout=subprocess.PIPE,
-                               stderr=subprocess.STDOUT, text=True)
+    log = workdir / "soak_run.log"   # a file, not a pipe: a full pipe would stall Snakemake mid-run
+    with open(log, "w") as handle:
+        process = subprocess.Popen(snakemake(workdir, *args), cwd=workdir, stdout=handle,
+                                   stderr=subprocess.STDOUT, text=True)
+        killed, start = _kill_while_running(process, workdir, executor, kills, rng, done_before_kill)
+    return process.returncode, time.monotonic() - start, killed, log.read_text()
+
+
+def _kill_while_running(process, workdir, executor, kills, rng, done_before_kill):
     watched = psutil.Process(process.pid)
     killed, start = [], time.monotonic()
     while process.poll() is None:
@@ -132,15 +139,18 @@ def soak_run(workdir, args, executor, kills, rng, done_before_kill):
                 except (subprocess.CalledProcessError, psutil.NoSuchProcess):
                     pass                             # it finished meanwhile: pick another
         time.sleep(0.5)
-    output = process.stdout.read()
-    return process.returncode, time.monotonic() - start, killed, output
+    return killed, start
 
 
 def same_results(soak, reference):
+    """Every netCDF file of the reference, compared with the soak's: values, coordinates and attributes,
+    but for git_commit (the provenance of the checkout, which may gain a commit between the runs)."""
     names = sorted(p.relative_to(reference) for p in (reference / "results").rglob("*.nc"))
     differ = []
     for name in names:
         ours, theirs = xr.load_dataset(soak / name), xr.load_dataset(reference / name)
+        for ds in (ours, theirs):
+            ds.attrs.pop("git_commit", None)
         if not ours.identical(theirs):
             differ.append(str(name))
     return len(names), differ
@@ -153,7 +163,7 @@ def main():
     parser.add_argument("--batches", type=int, default=10)
     parser.add_argument("--kills", type=int, default=2)
     parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--keep", action="store_true", help="keep the temporary folder")
+    parser.add_argument("--folder", type=Path, help="where to run (kept; a finished reference is reused)")
     options = parser.parse_args()
     executor = options.executor
     if executor == "auto":
@@ -165,15 +175,21 @@ def main():
     # kill points spread over the middle of the run
     done_before_kill = sorted(rng.sample(range(n_jobs // 5, 4 * n_jobs // 5), options.kills))
     config = soak_config(options.points, options.batches)
-    folder = Path(tempfile.mkdtemp(prefix="incline-soak-"))
+    folder = options.folder or Path(tempfile.mkdtemp(prefix="incline-soak-"))
     try:
-        reference = workflow_copy(folder / "reference", config)
-        _, reference_s = run(reference, "--cores", "2", TARGET)
+        reference = folder / "reference"
+        if (reference / TARGET).exists() and yaml.safe_load((reference / "config" / "config.yaml").read_text()) == config:
+            reference_s = float("nan")
+        else:
+            shutil.rmtree(reference, ignore_errors=True)
+            workflow_copy(reference, config)
+            _, reference_s = run(reference, "--cores", "2", TARGET)
+        shutil.rmtree(folder / "soak", ignore_errors=True)
         soak = workflow_copy(folder / "soak", config)
         args = (*SLURM,) if executor == "slurm" else ("--cores", "2")
         args = (*args, "--keep-going", "--retries", "0", TARGET)
         code, first_s, killed, output = soak_run(soak, args, executor, options.kills, rng, done_before_kill)
-        failed = len(re.findall(r"Error in (?:rule simulate|group sims)", output))
+        failed = output.count("Error in rule simulate:")
         missing = n_jobs - len(list((soak / "results" / "sims").rglob("batch*.nc")))
         rerun_plan = planned_simulations(soak, *args[:-1], TARGET)
         _, rerun_s = run(soak, *args)
@@ -181,7 +197,8 @@ def main():
         rows = [
             ("executor", executor),
             ("simulation jobs", n_jobs),
-            ("reference run (--cores 2, default executor)", f"{reference_s:.0f} s"),
+            ("reference run (--cores 2, default executor)",
+             f"{reference_s:.0f} s" if reference_s == reference_s else "reused from an earlier run"),
             ("soak run with kills (exit code)", f"{first_s:.0f} s ({code})"),
             ("killed", "; ".join(killed) or "none"),
             ("simulation jobs failed in that run", failed),
@@ -197,9 +214,7 @@ def main():
         if differ or missing != rerun_plan:
             raise SystemExit(1)
     finally:
-        if options.keep:
-            print(f"kept {folder}")
-        else:
+        if options.folder is None:
             shutil.rmtree(folder, ignore_errors=True)
 
 
