@@ -8,12 +8,11 @@ grain tops, where the smooth launch sheet lies; 0 for an empty bed). generate ma
 second layer (grains with z > r resting on three base grains); then attrs second_layer_fraction
 holds its projected area share and fraction stays the base layer's.
 """
-import os
 
 import numpy as np
 import xarray as xr
 
-from incline import output
+from incline import inputs, output
 
 
 def make_bed(x, y, r, z=None, length=None, width=None, seed=-1):
@@ -280,8 +279,4 @@ def save(bed, path):
 
 def load(path):
     """Read a bed written by save, fully into memory (the file is closed on return)."""
-    path = os.fspath(path)
-    if not os.path.isfile(path):
-        raise FileNotFoundError(f"beds.load: no bed file at {path!r}")
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        return ds.load()
+    return inputs.load_netcdf(path, "bed", ("x", "y", "z", "r"))

@@ -10,6 +10,7 @@ import xarray as xr
 from incline import records
 
 STATUS_FILL = -1
+BATCH_VARIABLES = ("D", "theta", "Xi", "V_i", "status", *records.VARIABLES)   # what a batch file must hold
 ENCODING = {"status": {"_FillValue": np.int8(STATUS_FILL)}}   # a cube's netCDF encoding beyond the defaults
 
 
@@ -37,4 +38,3 @@ def assemble(batches, n_balls, attrs):
     cube["status"].attrs.update(records.STATUS_ATTRS)
     cube.attrs.update(attrs)
     return cube
-

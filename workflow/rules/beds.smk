@@ -5,14 +5,14 @@ rule bed:
     input:
         code=code("stages.bed"),
     output:
-        bed="results/beds/{bed}.nc",
+        bed="results/beds/{bed}-{bed_key}.nc",
     params:
         name=lambda w: w.bed,
-        bed=lambda w: plain(grid.bed_geometry(config, w.bed)),
+        bed=bed_settings,
     log:
-        "logs/bed/{bed}.log",
+        "logs/bed/{bed}-{bed_key}.log",
     benchmark:
-        "benchmarks/out/bed/{bed}.tsv"
+        "benchmarks/out/bed/{bed}-{bed_key}.tsv"
     threads: 1
     resources:
         mem_mb=1500,

@@ -3,7 +3,7 @@
 
 rule simulate:
     input:
-        bed="results/beds/{bed}.nc",
+        bed=lambda w: grid.bed_file(config, w.bed),
         code=lambda w: code("stages.simulate", w.engine),
     output:
         batch="results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
@@ -36,7 +36,7 @@ def trace_settings(w):
 
 rule trace:
     input:
-        bed="results/beds/{bed}.nc",
+        bed=lambda w: grid.bed_file(config, w.bed),
         code=lambda w: code("stages.trace", w.engine),
     output:
         trace="results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
