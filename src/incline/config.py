@@ -7,6 +7,7 @@ in result paths, so the Snakemake rules and the library agree on every file name
 """
 import math
 
+from incline import constants
 from incline.launch import runup_from_speed
 from incline.provenance import config_hash
 
@@ -107,7 +108,7 @@ def _check_references(config):
 def _check_grids(config):
     """Every grid value has a plain-decimal path name, and no two values of a list share one."""
     for name, entry in config["campaigns"].items():
-        if "V_i_cm_s" in entry and config["engines"][entry["engine"]].get("g_m_s2", 9.81) <= 0:
+        if "V_i_cm_s" in entry and config["engines"][entry["engine"]].get("g_m_s2", constants.G) <= 0:
             raise ConfigError(f"campaigns.{name}.V_i_cm_s needs gravity to set a run-up: "
                               f"engines.{entry['engine']}.g_m_s2 must be > 0")
         for key, values in entry.items():
@@ -116,7 +117,7 @@ def _check_grids(config):
                 if len(set(texts)) != len(values):
                     raise ConfigError(f"campaigns.{name}.{key}: two values are equal to six significant digits")
         if "V_i_cm_s" in entry:
-            g = config["engines"][entry["engine"]].get("g_m_s2", 9.81)
+            g = config["engines"][entry["engine"]].get("g_m_s2", constants.G)
             for theta in entry["theta_deg"]:
                 for v in entry["V_i_cm_s"]:
                     _fmt_at(f"campaigns.{name}.V_i_cm_s ({v} cm/s at {theta} deg, as a run-up X_i in cm)",
@@ -145,7 +146,7 @@ def _balls(config):
 
 def _check_balls(config):
     """The ball against its bed and its engine's limits."""
-    if "bds2d" in config["engines"] and config["engines"]["bds2d"].get("g_m_s2", 9.81) <= 0:
+    if "bds2d" in config["engines"] and config["engines"]["bds2d"].get("g_m_s2", constants.G) <= 0:
         raise ConfigError(f"engines.bds2d.g_m_s2 = {config['engines']['bds2d']['g_m_s2']}: the 2D model"
                           " needs gravity > 0")
     for key, engine, bed_name, D_list, theta_list in _balls(config):
@@ -170,7 +171,7 @@ def _check_dem3d_ball(settings, key, bed_name, bed, D_list):
     if settings["contact_law"] == "linear":
         # At rest on one contact a linear spring sinks m g / k = g t_c^2 / (pi^2 + ln^2 e_n), whatever
         # the mass; past the kernel's overlap limit every ball that comes to rest is an error.
-        sag_mm = 1000 * settings.get("g_m_s2", 9.81) * settings["t_c_s"] ** 2 / (
+        sag_mm = 1000 * settings.get("g_m_s2", constants.G) * settings["t_c_s"] ** 2 / (
             math.pi ** 2 + math.log(settings["e_n"]) ** 2)
         D = min(D_list)
         if sag_mm >= _MAX_OVERLAP * D / 2:
@@ -227,7 +228,7 @@ _BED_DEFAULTS = {"height_jitter_mm": 0.0, "second_layer_fraction": 0.0}   # as i
 def campaign_points(config, name):
     """Every (D, theta, Xi) of a campaign as canonical strings, in grid order."""
     campaign = config["campaigns"][name]
-    g = config["engines"][campaign["engine"]].get("g_m_s2", 9.81)
+    g = config["engines"][campaign["engine"]].get("g_m_s2", constants.G)
     return [(fmt(D), fmt(theta), Xi)
             for D in campaign["D_mm"]
             for theta in campaign["theta_deg"]

@@ -10,6 +10,8 @@ import sys
 
 import numpy as np
 
+from incline import constants
+
 
 def _lazy(name):
     """The module `name`, executed on its first attribute access (importlib.util.LazyLoader)."""
@@ -34,8 +36,8 @@ def params(engine, settings):
     if engine == "dem3d":
         return dem3d.Params(
             e_n=settings["e_n"], mu=settings["mu"], t_c=settings["t_c_s"],
-            dt=settings["t_c_s"] * settings["dt_per_t_c"], g=settings.get("g_m_s2", 9.81),
-            density=settings.get("density_kg_m3", 7850.0), v_stop=settings["v_stop_cm_s"] / 100,
+            dt=settings["t_c_s"] * settings["dt_per_t_c"], g=settings.get("g_m_s2", constants.G),
+            density=settings.get("density_kg_m3", constants.STEEL_DENSITY), v_stop=settings["v_stop_cm_s"] / 100,
             t_rest=settings["t_rest_s"], t_hold=settings.get("t_hold_s", dem3d.Params.t_hold),
             t_max=settings["t_max_s"],
             contact_law=settings["contact_law"], clip_normal=settings["clip_normal_force"],
@@ -44,7 +46,7 @@ def params(engine, settings):
             roll_damping=settings.get("roll_damping", dem3d.Params.roll_damping),
         )
     if engine == "bds2d":
-        return bds2d.Params(e_n=settings["e_n"], mu=settings["mu"], g=settings.get("g_m_s2", 9.81),
+        return bds2d.Params(e_n=settings["e_n"], mu=settings["mu"], g=settings.get("g_m_s2", constants.G),
                             line_per_ball=settings.get("line_per_ball", True))
     raise ValueError(f"unknown engine {engine!r}")
 

@@ -7,9 +7,6 @@ rule cube:
         code=code("stages.cube"),
     output:
         cube="results/cubes/{campaign}.nc",
-    params:
-        name=lambda w: w.campaign,
-        campaign=lambda w: plain(config["campaigns"][w.campaign]),
     log:
         "logs/cube/{campaign}.log",
     benchmark:
@@ -18,5 +15,8 @@ rule cube:
     resources:
         mem_mb=4000,
         runtime=20,
+    params:
+        name=lambda w: w.campaign,
+        campaign=lambda w: plain(config["campaigns"][w.campaign]),
     script:
         "../scripts/cube.py"

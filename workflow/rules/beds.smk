@@ -6,9 +6,6 @@ rule bed:
         code=code("stages.bed"),
     output:
         bed="results/beds/{bed}-{bed_key}.nc",
-    params:
-        name=lambda w: w.bed,
-        bed=bed_settings,
     log:
         "logs/bed/{bed}-{bed_key}.log",
     benchmark:
@@ -17,5 +14,8 @@ rule bed:
     resources:
         mem_mb=1500,
         runtime=15,
+    params:
+        name=lambda w: w.bed,
+        bed=bed_settings,
     script:
         "../scripts/bed.py"

@@ -3,8 +3,7 @@
 from incline.calibration import candidates as calibration_candidates
 from incline.calibration import stage as calibration_stage
 
-CALIBRATION = ({c.name: c for c in calibration_candidates.candidates(config)}
-               if "calibration" in config else {})
+CALIBRATION = {c.name: c for c in calibration_candidates.candidates(config)} if "calibration" in config else {}
 
 
 def calibration_candidate(w):
@@ -35,19 +34,19 @@ rule calibration_bed:
         code=code("stages.bed"),
     output:
         bed="results/calibration/beds/{calbed}.nc",
-    params:
-        name=lambda w: w.calbed,
-        bed=calibration_bed_settings,
-    wildcard_constraints:
-        calbed="[A-Za-z][A-Za-z0-9_]*",
     log:
         "logs/calibration/bed_{calbed}.log",
     benchmark:
         "benchmarks/out/calibration/bed_{calbed}.tsv"
+    wildcard_constraints:
+        calbed="[A-Za-z][A-Za-z0-9_]*",
     threads: 1
     resources:
         mem_mb=1500,
         runtime=10,
+    params:
+        name=lambda w: w.calbed,
+        bed=calibration_bed_settings,
     script:
         "../scripts/bed.py"
 
@@ -58,18 +57,18 @@ rule calibration_point:
         code=code("stages.calibration_point", "dem3d"),
     output:
         point="results/calibration/points/{point}.nc",
-    params:
-        point=lambda w: plain(calibration_stage.point_params(config, calibration_candidate(w))),
-    wildcard_constraints:
-        point=r"[A-Za-z][A-Za-z0-9_.\-]*",
     log:
         "logs/calibration/{point}.log",
     benchmark:
         "benchmarks/out/calibration/{point}.tsv"
+    wildcard_constraints:
+        point=r"[A-Za-z][A-Za-z0-9_.\-]*",
     threads: 1
     resources:
         mem_mb=800,
         runtime=30,
+    params:
+        point=lambda w: plain(calibration_stage.point_params(config, calibration_candidate(w))),
     script:
         "../scripts/calibration_point.py"
 
@@ -82,14 +81,14 @@ rule calibration_gather:
         points="results/calibration/points.nc",
         loss="results/calibration/loss.png",
         best="results/calibration/best.yaml",
-    params:
-        calibration=plain(config.get("calibration", {})),
     log:
         "logs/calibration/gather.log",
     threads: 1
     resources:
         mem_mb=1000,
         runtime=10,
+    params:
+        calibration=plain(config.get("calibration", {})),
     script:
         "../scripts/calibration_gather.py"
 

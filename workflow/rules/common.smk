@@ -21,6 +21,7 @@ except grid.ConfigError as error:
 
 SRC = "src"
 
+
 wildcard_constraints:
     engine="dem3d|bds2d",
     bed="[A-Za-z][A-Za-z0-9_]*",
@@ -55,8 +56,10 @@ def plain(value):
 def bed_settings(w):
     """The config entry of the bed file asked for; an old key (another version of the entry) is an error."""
     if f"results/beds/{w.bed}-{w.bed_key}.nc" != grid.bed_file(config, w.bed):
-        raise WorkflowError(f"results/beds/{w.bed}-{w.bed_key}.nc is not the file of the configured beds.{w.bed}"
-                            f" ({grid.bed_file(config, w.bed)})")
+        raise WorkflowError(
+            f"results/beds/{w.bed}-{w.bed_key}.nc is not the file of the configured beds.{w.bed}"
+            f" ({grid.bed_file(config, w.bed)})"
+        )
     return plain(grid.bed_geometry(config, w.bed))
 
 
@@ -64,14 +67,19 @@ def batch_paths(name):
     """Every batch file a campaign needs."""
     c = config["campaigns"][name]
     n = grid.batch_count(c["n_balls"], grid.batch_size(config, c["engine"]))
-    return [f"results/sims/{c['engine']}/{c['bed']}/D{D}/theta{theta}/Xi{Xi}/batch{b}.nc"
-            for D, theta, Xi in grid.campaign_points(config, name) for b in range(n)]
+    return [
+        f"results/sims/{c['engine']}/{c['bed']}/D{D}/theta{theta}/Xi{Xi}/batch{b}.nc"
+        for D, theta, Xi in grid.campaign_points(config, name)
+        for b in range(n)
+    ]
 
 
 def trace_paths(name):
     t = config["traces"][name]
-    return [f"results/traces/{t['engine']}/{t['bed']}/D{D}/theta{theta}/Vi{Vi}/trace.nc"
-            for D, theta, Vi in grid.trace_points(config, name)]
+    return [
+        f"results/traces/{t['engine']}/{t['bed']}/D{D}/theta{theta}/Vi{Vi}/trace.nc"
+        for D, theta, Vi in grid.trace_points(config, name)
+    ]
 
 
 def final_targets():

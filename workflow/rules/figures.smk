@@ -34,9 +34,6 @@ for fig in (f for f in config["figures"] if f != "table1"):
         output:
             png=report(f"results/figures/{stem}.png", caption=f"../report/{fig}.rst", category="Paper figures"),
             pdf=f"results/figures/{stem}.pdf",
-        params:
-            fig=fig,
-            options={k: plain(v) for k, v in config["figures"][fig].items() if k not in ("campaign", "traces")},
         log:
             f"logs/figure/{stem}.log",
         benchmark:
@@ -44,6 +41,9 @@ for fig in (f for f in config["figures"] if f != "table1"):
         resources:
             mem_mb=1000,
             runtime=10,
+        params:
+            fig=fig,
+            options={k: plain(v) for k, v in config["figures"][fig].items() if k not in ("campaign", "traces")},
         script:
             "../scripts/figure.py"
 
@@ -55,8 +55,6 @@ rule regime_map:
     output:
         png=report("results/figures/regime_map.png", caption="../report/regime_map.rst", category="Extra figures"),
         pdf="results/figures/regime_map.pdf",
-    params:
-        campaigns=list(config["campaigns"]),
     log:
         "logs/figure/regime_map.log",
     benchmark:
@@ -64,6 +62,8 @@ rule regime_map:
     resources:
         mem_mb=1000,
         runtime=10,
+    params:
+        campaigns=list(config["campaigns"]),
     script:
         "../scripts/regime_map.py"
 

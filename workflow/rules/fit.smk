@@ -14,8 +14,6 @@ rule fit:
         code=code("stages.fit"),
     output:
         fit="results/fits/{campaign}.nc",
-    params:
-        fit=plain(config["fit"]),
     log:
         "logs/fit/{campaign}.log",
     benchmark:
@@ -24,6 +22,8 @@ rule fit:
     resources:
         mem_mb=2000,
         runtime=30,
+    params:
+        fit=plain(config["fit"]),
     script:
         "../scripts/fit.py"
 
@@ -53,8 +53,9 @@ SCORED = [f"fig{n:02d}" for n in range(1, 10)]
 
 def scored_fits():
     """The fit file behind each figure that the scorecard checks, by figure id."""
-    return {fig: f"results/fits/{figure_campaign(fig)}.nc" for fig in SCORED
-            if "campaign" in config["figures"].get(fig, {})}
+    return {
+        fig: f"results/fits/{figure_campaign(fig)}.nc" for fig in SCORED if "campaign" in config["figures"].get(fig, {})
+    }
 
 
 rule scorecard:
@@ -66,9 +67,6 @@ rule scorecard:
     output:
         md=report("results/scorecard.md", caption="../report/scorecard.rst", category="Scorecard"),
         json="results/scorecard.json",
-    params:
-        fits=scored_fits(),
-        setup=plain(scorecard_setup(config)),
     log:
         "logs/scorecard.log",
     benchmark:
@@ -76,5 +74,8 @@ rule scorecard:
     resources:
         mem_mb=1000,
         runtime=10,
+    params:
+        fits=scored_fits(),
+        setup=plain(scorecard_setup(config)),
     script:
         "../scripts/scorecard.py"

@@ -7,13 +7,6 @@ rule simulate:
         code=lambda w: code("stages.simulate", w.engine),
     output:
         batch="results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
-    params:
-        engine=lambda w: w.engine,
-        bed=lambda w: w.bed,
-        point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "Xi_cm": w.Xi, "batch": int(w.batch)},
-        settings=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
-        batch_size=lambda w: grid.batch_size(config, w.engine),
-        seed=config["seed"],
     log:
         "logs/simulate/{engine}/{bed}/D{D}_theta{theta}_Xi{Xi}_b{batch}.log",
     benchmark:
@@ -22,6 +15,13 @@ rule simulate:
     resources:
         mem_mb=800,
         runtime=120,
+    params:
+        engine=lambda w: w.engine,
+        bed=lambda w: w.bed,
+        point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "Xi_cm": w.Xi, "batch": int(w.batch)},
+        settings=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
+        batch_size=lambda w: grid.batch_size(config, w.engine),
+        seed=config["seed"],
     script:
         "../scripts/simulate.py"
 
@@ -40,11 +40,6 @@ rule trace:
         code=lambda w: code("stages.trace", w.engine),
     output:
         trace="results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
-    params:
-        engine=lambda w: w.engine,
-        point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "V_i_cm_s": w.Vi},
-        settings=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
-        run=trace_settings,
     log:
         "logs/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.log",
     benchmark:
@@ -53,5 +48,10 @@ rule trace:
     resources:
         mem_mb=800,
         runtime=60,
+    params:
+        engine=lambda w: w.engine,
+        point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "V_i_cm_s": w.Vi},
+        settings=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
+        run=trace_settings,
     script:
         "../scripts/trace.py"
