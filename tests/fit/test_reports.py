@@ -177,6 +177,7 @@ def test_setup_rows_read_the_config():
     config = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
     bed = config["campaigns"][config["figures"]["fig01"]["campaign"]]["bed"]
     config["beds"][bed].update(r_min_mm=0.125, r_max_mm=0.325)
+    config["beds"][bed].pop("contact", None)
     rows = {r["id"]: r for r in scorecard.build({}, [], PAPER, config_slice(config))[1]["rows"]}
     assert rows["setup.grain_radius_mm"]["status"] == "departs"
     assert rows["setup.grain_radius_mm"]["ours"] == f"{bed}: 0.125–0.325"
