@@ -107,10 +107,12 @@ def test_a_missing_module_is_named(at_root):
         deps.code_files("incline.nowhere")
 
 
-@pytest.mark.parametrize("stage", ["simulate", "trace", "cube", "fit", "table1", "scorecard", "figure"])
-def test_stage_modules_import_no_engine(stage):
-    """A stage module alone loads neither engine's kernels: each job pays only for what it uses."""
-    code = (f"import sys; import incline.stages.{stage}; "
-            "print(sorted(m for m in sys.modules if m.startswith('incline._') and m.endswith(('kernel', 'kernels'))))")
+STAGES = sorted(p.stem for p in (ROOT / "src" / "incline" / "stages").glob("[a-z]*.py") if p.stem != "deps")
+
+
+@pytest.mark.parametrize("stage", STAGES)
+def test_importing_a_stage_loads_no_numba(stage):
+    """A stage's module loads neither numba nor an engine: a job pays for the kernel it calls, when it calls it."""
+    code = f"import sys; import incline.stages.{stage}; print(sorted(m for m in sys.modules if 'numba' in m))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
