@@ -178,7 +178,8 @@ def main():
     folder = options.folder or Path(tempfile.mkdtemp(prefix="incline-soak-"))
     try:
         reference = folder / "reference"
-        if (reference / TARGET).exists() and yaml.safe_load((reference / "config" / "config.yaml").read_text()) == config:
+        reference_config = reference / "config" / "config.yaml"
+        if (reference / TARGET).exists() and yaml.safe_load(reference_config.read_text()) == config:
             reference_s = float("nan")
         else:
             shutil.rmtree(reference, ignore_errors=True)

@@ -38,12 +38,25 @@ def test_table1_beside_the_paper():
     assert set(out) == {"csv", "md", "tex"}
     rows = list(csv.DictReader(io.StringIO(out["csv"])))
     assert len(rows) == len(ROWS)
-    for ours, paper in zip(rows, ROWS):
+    for ours, paper in zip(rows, ROWS, strict=True):
         assert float(ours["K_m_s2"]) == pytest.approx(paper["K_m_s2"], rel=1e-2)
         assert float(ours["V_l_cm_s"]) == pytest.approx(paper["V_l_cm_s"], rel=1e-2)
         assert float(ours["K_paper_m_s2"]) == pytest.approx(paper["K_m_s2"], rel=1e-2)
     assert sum(line.startswith("| ") for line in out["md"].splitlines()) == len(ROWS) + 1
     assert "690 cm" in out["md"] and r"\begin{tabular}" in out["tex"]
+
+
+def test_table1_flags_a_negative_V_min():
+    """A V_min < 0 (fit's V_min_flag 1) is marked in every format, never shown bare."""
+    ds = table1_fit()
+    ds["V_min"][-1] = -0.04
+    ds["V_min_flag"] = ("D", np.array([0] * (ds.sizes["D"] - 1) + [1], dtype=np.int8))
+    out = tables.table1(ds, ROWS)
+    rows = list(csv.DictReader(io.StringIO(out["csv"])))
+    assert [r["V_min_flag"] for r in rows] == [""] * (len(ROWS) - 1) + ["negative"]
+    last = out["md"].splitlines()[len(ROWS) + 1]
+    assert last.rstrip(" |").endswith("†") and "†: V_min < 0" in out["md"]
+    assert r"$^\dagger$" in out["tex"]
 
 
 def test_table1_not_run():
@@ -122,3 +135,70 @@ def test_scorecard_traces():
     rows = {r["id"]: r for r in scorecard.build({}, spread, PAPER)[1]["rows"]}
     assert rows["traces.threshold_independent_of_Vi"]["status"] == "fail"
     assert rows["traces.onset_later_for_faster"]["status"] == "fail"
+
+
+def test_scorecard_roles_counted_apart():
+    """The calibration targets are marked and counted apart from validation rows; a failing validation row
+    stays (here Table I at 1.5×: every K fails, the K(10.3 mm) target among them)."""
+    md, rec = scorecard.build({"fig08": table1_fit(1.5)}, [], PAPER)
+    rows = {r["id"]: r for r in rec["rows"]}
+    assert {rid for rid, r in rows.items() if r["role"] == "calibration"} == scorecard.CALIBRATION_TARGETS
+    assert rows["table1.K.D10.3"]["role"] == "calibration" and rows["table1.K.D2"]["role"] == "validation"
+    assert all(r["role"] == "setup" for r in rec["rows"] if r["figure"] == "setup")
+    assert rec["summary"]["calibration"]["fail"] == 2          # K(10.3 mm) and the same K in cm/s²
+    failing = [r["id"] for r in rec["rows"] if r["role"] == "validation" and r["status"] == "fail"]
+    assert rec["summary"]["validation"]["fail"] == len(failing)
+    assert {f"table1.{p}.D{r['D_mm']:g}" for r in ROWS for p in ("K", "V_l")} - {"table1.K.D10.3"} <= set(failing)
+    for title in ("## Calibration targets", "## Validation", "## Setup"):
+        assert title in md
+    assert "- **calibration**: 0 of 2 measured rows pass" in md
+
+
+def bracket_fit(trapped_2, trapped_275, n=40):
+    """A fit at D = 10.3 mm holding trapped counts at 2° and 2.75°."""
+    ds = xr.Dataset(coords={"D": [10.3e-3], "theta": [2.0, 2.75], "Xi": [0.002]})
+    ds["n"] = (("D", "theta", "Xi"), np.full((1, 2, 1), n))
+    ds["n_trapped"] = (("D", "theta", "Xi"), np.array([[[trapped_2], [trapped_275]]]))
+    return ds
+
+
+def test_scorecard_theta_AB_bracket():
+    """θ_AB(10.3 mm) as the calibration states it: ≥ 95% trapped at 2°, ≤ 5% trapped at 2.75°."""
+    for n2, n275, want in ((40, 0, ("pass", "pass")), (30, 10, ("fail", "fail"))):
+        rows = {r["id"]: r for r in scorecard.build({"fig04": bracket_fit(n2, n275)}, [], PAPER)[1]["rows"]}
+        assert rows["fig04.trapped.D10.3.theta2"]["ours"] == pytest.approx(n2 / 40)
+        assert (rows["fig04.trapped.D10.3.theta2"]["status"], rows["fig04.moving.D10.3.theta2.75"]["status"]) == want
+
+
+def test_setup_rows_read_the_config():
+    """Setup rows say where the config departs from the paper, from the beds and engines themselves."""
+    from incline.scorecard.setup import config_slice
+
+    config = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
+    bed = config["campaigns"][config["figures"]["fig01"]["campaign"]]["bed"]
+    config["beds"][bed].update(r_min_mm=0.125, r_max_mm=0.325)
+    rows = {r["id"]: r for r in scorecard.build({}, [], PAPER, config_slice(config))[1]["rows"]}
+    assert rows["setup.grain_radius_mm"]["status"] == "departs"
+    assert rows["setup.grain_radius_mm"]["ours"] == f"{bed}: 0.125–0.325"
+    assert f"setup.rolling_resistance.{bed}" not in rows
+    config["beds"][bed].update(r_min_mm=0.20, r_max_mm=0.25, contact={"mu_roll": 0.1, "roll_lever": "reduced"})
+    rows = {r["id"]: r for r in scorecard.build({}, [], PAPER, config_slice(config))[1]["rows"]}
+    assert rows["setup.grain_radius_mm"]["status"] == "matches"
+    assert rows[f"setup.rolling_resistance.{bed}"]["status"] == "departs"
+    assert "mu_roll: 0.1, roll_lever: reduced" in rows[f"setup.rolling_resistance.{bed}"]["ours"]
+    assert rows[f"setup.contact.{bed}"]["status"] == "departs"
+    assert all(r["status"] in ("matches", "departs") for r in rows.values() if r["role"] == "setup")
+
+
+def test_calibration_targets_are_the_configs():
+    """The scorecard's calibration rows are the targets of the config's calibration loss, at its values."""
+    config = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
+    metrics = config["calibration"]["metrics"]
+    row_of = {"theta_T": "fig02.theta_T.D{:g}", "theta_AB": "fig04.theta_AB.D{:g}", "K": "table1.K.D{:g}"}
+    assert set(metrics) == set(row_of)
+    rows = {r["id"]: r for r in scorecard.build({}, [], PAPER)[1]["rows"]}
+    for name, metric in metrics.items():
+        rid = row_of[name].format(metric["D_mm"])
+        assert rid in scorecard.CALIBRATION_TARGETS and rows[rid]["role"] == "calibration"
+        target = next(v for k, v in metric.items() if k.startswith("target_"))
+        assert rows[rid]["paper"] == pytest.approx(target)

@@ -7,7 +7,7 @@ import pytest
 from scipy.integrate import quad, solve_ivp
 
 from incline import bds2d, records
-from incline import _bds2d_kernels as K
+from incline.bds2d import contact, flight
 
 G = 9.81
 R = 1.0e-3          # D = 2 mm
@@ -91,7 +91,10 @@ def test_arc_time_closed_form(c):
     over the top (C > 0) and from a turning point (C < 0)."""
     B = 2 * G / 1.2e-3
     C = c * 2 * B
-    w2 = lambda f: C + 2 * B * math.sin(f / 2) ** 2
+
+    def w2(f):
+        return C + 2 * B * math.sin(f / 2) ** 2
+
     if C < 0:
         phi0 = 2 * math.asin(math.sqrt(-c))
         phi1 = phi0 + 0.3
@@ -102,8 +105,8 @@ def test_arc_time_closed_form(c):
     else:
         phi0, phi1 = -0.4, 0.5
         exact, _ = quad(lambda f: 1 / math.sqrt(w2(f)), phi0, phi1, epsabs=0, epsrel=1e-13, limit=200)
-    assert K._arc_time(phi0, phi1, C, B) == pytest.approx(exact, rel=1e-10)
-    assert K._arc_time(phi1, phi0, C, B) == pytest.approx(exact, rel=1e-10)
+    assert contact._arc_time(phi0, phi1, C, B) == pytest.approx(exact, rel=1e-10)
+    assert contact._arc_time(phi1, phi0, C, B) == pytest.approx(exact, rel=1e-10)
 
 
 def test_first_root_never_misses_a_graze():
@@ -124,7 +127,7 @@ def test_first_root_never_misses_a_graze():
         t = np.linspace(0, 1, 200_001)
         v = np.polynomial.polynomial.polyval(t, P)
         first = t[np.argmax(v <= 0)] if (v <= 0).any() else -1.0
-        got = K._first_root(*P, 0.0, 1.0)
+        got = flight._first_root(*P, 0.0, 1.0)
         if first < 0:
             assert got == -1.0
         else:
@@ -224,7 +227,7 @@ def test_trapped_fraction_falls_with_theta():
             for th in thetas]
     assert frac[0] > 0.95
     assert frac[-1] < frac[0] - 0.3
-    assert all(b <= a + 0.1 for a, b in zip(frac, frac[1:])), frac
+    assert all(b <= a + 0.1 for a, b in zip(frac, frac[1:], strict=False)), frac
 
 
 def test_same_seed_same_output_across_chunks_and_threads():

@@ -1,4 +1,4 @@
-"""Edit the config or the code, rerun only what changed (DESIGN §3).
+"""Edit the config or the code, rerun only what changed (README, "Editing the config and rerunning").
 
 One real run of the tiny config; each test edits a copy of the finished tree and compares the jobs
 `snakemake -n` plans with the exact set the edit should touch.
@@ -97,7 +97,7 @@ def test_editing_a_bed_reruns_that_bed_and_what_stands_on_it(tree):
 
 
 def test_editing_the_dem3d_source_reruns_dem3d_work_only(tree):
-    with open(tree / "src" / "incline" / "dem3d" / "contact.py", "a") as handle:
+    with open(tree / "src" / "incline" / "dem3d" / "kernel.py", "a") as handle:
         handle.write("\n# an edit\n")
     config = read_config(tree)
     campaigns = dem3d_campaigns(config)
@@ -109,6 +109,28 @@ def test_editing_a_figure_module_reruns_that_figure_only(tree):
     with open(tree / "src" / "incline" / "figures" / "stopping_histograms.py", "a") as handle:
         handle.write("\n# an edit\n")
     assert planned(tree) == {("figure_fig01", "results/figures/fig01_stopping_histograms.png")}
+
+
+@pytest.mark.parametrize("module, figs", [("median_vs_theta", ("fig04", "fig05")),
+                                          ("mean_vs_runup", ("fig07", "fig09"))])
+def test_editing_a_shared_figure_module_reruns_every_figure_that_imports_it(tree, module, figs):
+    """Fig. 5 draws Fig. 4's curves and Fig. 9 uses Fig. 7's linear part: the code inputs, derived from the
+    imports, make an edit to the shared module rerun both figures and nothing else."""
+    from incline.figures import FIGURES
+    with open(tree / "src" / "incline" / "figures" / f"{module}.py", "a") as handle:
+        handle.write("\n# an edit\n")
+    assert planned(tree) == {(f"figure_{fig}", f"results/figures/{fig}_{FIGURES[fig]}.png") for fig in figs}
+
+
+def test_editing_the_ball_record_reruns_all_but_the_beds(tree):
+    """records.py is imported by both engines, the cubes and the fits: every batch, trace, cube, fit and what
+    follows reruns; the beds and their figures, which never touch a ball record, do not."""
+    with open(tree / "src" / "incline" / "records.py", "a") as handle:
+        handle.write("\n# an edit\n")
+    config = read_config(tree)
+    campaigns = set(config["campaigns"])
+    expected = set().union(*(batch_outputs(config, c) for c in campaigns))
+    assert planned(tree) == expected | trace_jobs(config) | downstream(config, campaigns, traces=True)
 
 
 def cube_targets(config):

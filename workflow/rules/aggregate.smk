@@ -4,18 +4,19 @@
 rule cube:
     input:
         batches=lambda w: batch_paths(w.campaign),
-        code=sources("cubes", "provenance"),
+        code=code("stages.cube"),
     output:
-        "results/cubes/{campaign}.nc",
-    params:
-        campaign=lambda w: plain(config["campaigns"][w.campaign]),
+        cube="results/cubes/{campaign}.nc",
     log:
         "logs/cube/{campaign}.log",
     benchmark:
         "benchmarks/out/cube/{campaign}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=10,
+        mem_mb=4000,
+        runtime=20,
+    params:
+        name=lambda w: w.campaign,
+        campaign=lambda w: plain(config["campaigns"][w.campaign]),
     script:
         "../scripts/cube.py"

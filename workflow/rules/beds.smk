@@ -3,11 +3,9 @@
 
 rule bed:
     input:
-        code=sources("beds", "bedfile", "provenance"),
+        code=code("stages.bed"),
     output:
-        "results/beds/{bed}-{bed_key}.nc",
-    params:
-        bed=bed_settings,
+        bed="results/beds/{bed}-{bed_key}.nc",
     log:
         "logs/bed/{bed}-{bed_key}.log",
     benchmark:
@@ -15,6 +13,9 @@ rule bed:
     threads: 1
     resources:
         mem_mb=1500,
-        runtime=10,
+        runtime=15,
+    params:
+        name=lambda w: w.bed,
+        bed=bed_settings,
     script:
         "../scripts/bed.py"

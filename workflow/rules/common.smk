@@ -1,10 +1,10 @@
 # Config validation and the helpers every rule file shares: paths, grid, seeds, code dependencies.
-from pathlib import Path
-
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 from incline import config as grid
+from incline.calibration import check as check_calibration
+from incline.stages import deps
 
 try:
     validate(config, "../schemas/config.schema.yaml")
@@ -15,10 +15,12 @@ except WorkflowError as error:
     raise WorkflowError(f"config error at {cause.json_path.replace('$.', '', 1)}: {cause.message}") from None
 try:
     grid.check(config)
+    check_calibration(config, validate=lambda c: validate(c, "../schemas/config.schema.yaml", set_default=False))
 except grid.ConfigError as error:
     raise WorkflowError(f"config error: {error}") from None
 
-SRC = "src/incline"
+SRC = "src"
+
 
 wildcard_constraints:
     engine="dem3d|bds2d",
@@ -32,16 +34,10 @@ wildcard_constraints:
     batch=r"[0-9]+",
 
 
-def sources(*names):
-    """src/ modules a rule depends on, so that editing one reruns exactly the jobs that use it."""
-    return [f"{SRC}/{name}.py" for name in names]
-
-
-def engine_sources(engine):
-    package = sorted(str(p) for p in Path(SRC, engine).glob("*.py"))   # an engine may be a package (dem3d)
-    private = sorted(str(p) for p in Path(SRC).glob(f"_{engine}_*.py"))
-    single = [] if package else sources(engine)
-    return single + package + sources("engines", "batches", "records", "seeds", "launch", "provenance") + private
+def code(*modules):
+    """The src/ files that incline.<modules> import, transitively, found by reading them: editing one
+    reruns exactly the jobs that use it. Name a module the code picks at run time (an engine, a plot)."""
+    return deps.code_files(*(f"incline.{m}" for m in modules), src=SRC)
 
 
 def plain(value):
@@ -60,8 +56,10 @@ def plain(value):
 def bed_settings(w):
     """The config entry of the bed file asked for; an old key (another version of the entry) is an error."""
     if f"results/beds/{w.bed}-{w.bed_key}.nc" != grid.bed_file(config, w.bed):
-        raise WorkflowError(f"results/beds/{w.bed}-{w.bed_key}.nc is not the file of the configured beds.{w.bed}"
-                            f" ({grid.bed_file(config, w.bed)})")
+        raise WorkflowError(
+            f"results/beds/{w.bed}-{w.bed_key}.nc is not the file of the configured beds.{w.bed}"
+            f" ({grid.bed_file(config, w.bed)})"
+        )
     return plain(grid.bed_geometry(config, w.bed))
 
 
@@ -69,14 +67,19 @@ def batch_paths(name):
     """Every batch file a campaign needs."""
     c = config["campaigns"][name]
     n = grid.batch_count(c["n_balls"], grid.batch_size(config, c["engine"]))
-    return [f"results/sims/{c['engine']}/{c['bed']}/D{D}/theta{theta}/Xi{Xi}/batch{b}.nc"
-            for D, theta, Xi in grid.campaign_points(config, name) for b in range(n)]
+    return [
+        f"results/sims/{c['engine']}/{c['bed']}/D{D}/theta{theta}/Xi{Xi}/batch{b}.nc"
+        for D, theta, Xi in grid.campaign_points(config, name)
+        for b in range(n)
+    ]
 
 
 def trace_paths(name):
     t = config["traces"][name]
-    return [f"results/traces/{t['engine']}/{t['bed']}/D{D}/theta{theta}/Vi{Vi}/trace.nc"
-            for D, theta, Vi in grid.trace_points(config, name)]
+    return [
+        f"results/traces/{t['engine']}/{t['bed']}/D{D}/theta{theta}/Vi{Vi}/trace.nc"
+        for D, theta, Vi in grid.trace_points(config, name)
+    ]
 
 
 def final_targets():

@@ -1,5 +1,6 @@
 # Fits per campaign, Table I and the scorecard against the paper's quoted values.
-FIT_CODE = sorted(str(p) for p in Path(SRC, "fit").glob("*.py")) + sources("fitfile", "provenance")
+from incline.scorecard.setup import config_slice as scorecard_setup
+
 PAPER_VALUES = "config/paper_values.yaml"
 
 
@@ -10,19 +11,19 @@ def figure_campaign(fig):
 rule fit:
     input:
         cube="results/cubes/{campaign}.nc",
-        code=FIT_CODE,
+        code=code("stages.fit"),
     output:
-        "results/fits/{campaign}.nc",
-    params:
-        fit=plain(config["fit"]),
+        fit="results/fits/{campaign}.nc",
     log:
         "logs/fit/{campaign}.log",
     benchmark:
         "benchmarks/out/fit/{campaign}.tsv"
     threads: 1
     resources:
-        mem_mb=1000,
-        runtime=20,
+        mem_mb=2000,
+        runtime=30,
+    params:
+        fit=plain(config["fit"]),
     script:
         "../scripts/fit.py"
 
@@ -31,7 +32,7 @@ rule table1:
     input:
         fit=lambda w: f"results/fits/{figure_campaign('table1')}.nc",
         paper=PAPER_VALUES,
-        code=sources("tables", "fitfile"),
+        code=code("stages.table1"),
     output:
         csv=report("results/tables/table1.csv", caption="../report/table1.rst", category="Tables"),
         md="results/tables/table1.md",
@@ -40,6 +41,9 @@ rule table1:
         "logs/table1.log",
     benchmark:
         "benchmarks/out/table1/table1.tsv"
+    resources:
+        mem_mb=1000,
+        runtime=10,
     script:
         "../scripts/table1.py"
 
@@ -49,8 +53,9 @@ SCORED = [f"fig{n:02d}" for n in range(1, 10)]
 
 def scored_fits():
     """The fit file behind each figure that the scorecard checks, by figure id."""
-    return {fig: f"results/fits/{figure_campaign(fig)}.nc" for fig in SCORED
-            if "campaign" in config["figures"].get(fig, {})}
+    return {
+        fig: f"results/fits/{figure_campaign(fig)}.nc" for fig in SCORED if "campaign" in config["figures"].get(fig, {})
+    }
 
 
 rule scorecard:
@@ -58,15 +63,19 @@ rule scorecard:
         fits=sorted(set(scored_fits().values())),
         traces=[p for name in config["traces"] for p in trace_paths(name)],
         paper=PAPER_VALUES,
-        code=sources("scorecard", "fitfile"),
+        code=code("stages.scorecard"),
     output:
         md=report("results/scorecard.md", caption="../report/scorecard.rst", category="Scorecard"),
         json="results/scorecard.json",
-    params:
-        fits=scored_fits(),
     log:
         "logs/scorecard.log",
     benchmark:
         "benchmarks/out/scorecard/scorecard.tsv"
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        fits=scored_fits(),
+        setup=plain(scorecard_setup(config)),
     script:
         "../scripts/scorecard.py"

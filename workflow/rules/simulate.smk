@@ -4,13 +4,9 @@
 rule simulate:
     input:
         bed=lambda w: grid.bed_file(config, w.bed),
-        code=lambda w: engine_sources(w.engine),
+        code=lambda w: code("stages.simulate", w.engine),
     output:
-        "results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
-    params:
-        engine=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
-        batch_size=lambda w: grid.batch_size(config, w.engine),
-        seed=config["seed"],
+        batch="results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
     log:
         "logs/simulate/{engine}/{bed}/D{D}_theta{theta}_Xi{Xi}_b{batch}.log",
     benchmark:
@@ -18,7 +14,14 @@ rule simulate:
     threads: 1
     resources:
         mem_mb=800,
-        runtime=60,
+        runtime=120,
+    params:
+        engine=lambda w: w.engine,
+        bed=lambda w: w.bed,
+        point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "Xi_cm": w.Xi, "batch": int(w.batch)},
+        settings=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
+        batch_size=lambda w: grid.batch_size(config, w.engine),
+        seed=config["seed"],
     script:
         "../scripts/simulate.py"
 
@@ -34,12 +37,9 @@ def trace_settings(w):
 rule trace:
     input:
         bed=lambda w: grid.bed_file(config, w.bed),
-        code=lambda w: engine_sources(w.engine) + sources("traces"),
+        code=lambda w: code("stages.trace", w.engine),
     output:
-        "results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
-    params:
-        engine=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
-        run=trace_settings,
+        trace="results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
     log:
         "logs/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.log",
     benchmark:
@@ -47,6 +47,11 @@ rule trace:
     threads: 1
     resources:
         mem_mb=800,
-        runtime=30,
+        runtime=60,
+    params:
+        engine=lambda w: w.engine,
+        point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "V_i_cm_s": w.Vi},
+        settings=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
+        run=trace_settings,
     script:
         "../scripts/trace.py"
