@@ -35,10 +35,14 @@ def test_engine_params_take_the_rolling_fields():
 
 
 def test_a_contact_key_the_engine_lacks_is_a_config_error():
-    config = configured(mu_roll=0.04) | {"campaigns": {"c": {"engine": "bds2d", "bed": "sand"}}, "traces": {},
-                                          "figures": {}}
-    config["engines"]["bds2d"] = {"e_n": 0.6, "mu": 0.13}
-    for bed in config["beds"].values():
-        bed.update(r_min_mm=0.2, r_max_mm=0.25, width_cm=2)
-    with pytest.raises(grid.ConfigError, match=r"beds\.sand\.contact\.mu_roll"):
+    """bds2d has no rolling resistance: a bed it runs on may not set mu_roll."""
+    import copy
+    from pathlib import Path
+
+    import yaml
+
+    config = copy.deepcopy(yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text()))
+    bed = next(c["bed"] for c in config["campaigns"].values() if c["engine"] == "bds2d")
+    config["beds"][bed]["contact"] = {"mu_roll": 0.04}
+    with pytest.raises(grid.ConfigError, match=rf"beds\.{bed}\.contact\.mu_roll"):
         grid.check(config)

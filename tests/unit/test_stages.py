@@ -113,6 +113,7 @@ STAGES = sorted(p.stem for p in (ROOT / "src" / "incline" / "stages").glob("[a-z
 @pytest.mark.parametrize("stage", STAGES)
 def test_importing_a_stage_loads_no_numba(stage):
     """A stage's module loads neither numba nor an engine: a job pays for the kernel it calls, when it calls it."""
-    code = f"import sys; import incline.stages.{stage}; print(sorted(m for m in sys.modules if m.split('.')[0] == 'numba'))"
+    code = (f"import sys; import incline.stages.{stage}; "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] == 'numba'))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"

@@ -10,7 +10,7 @@ DUMP = '\nimport json\nopen("merged_config.json", "w").write(json.dumps(config))
 
 def merged_config(workdir, *args):
     """The config the rules see, as Snakemake merged it (dumped while it parses the Snakefile)."""
-    snakemake(workdir, "-n", "results/beds/sand.nc", *args)   # --configfile takes every word after it
+    snakemake(workdir, "-n", "results/figures/fig01_stopping_histograms.png", *args)   # --configfile takes every word after it
     return json.loads((workdir / "merged_config.json").read_text())
 
 
