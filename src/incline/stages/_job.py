@@ -10,6 +10,8 @@ import os
 import time
 from pathlib import Path
 
+from incline.inputs import DamagedInput
+
 FORMAT = "%(asctime)s %(name)s %(levelname)s: %(message)s"
 LIBRARY = "incline"     # the root logger of every library module (they log to logging.getLogger(__name__))
 WARNINGS = "py.warnings"
@@ -74,6 +76,10 @@ def _job_log(path, name):
     try:
         yield log
         log.info("done in %.2f s", time.monotonic() - start)
+    except DamagedInput as error:
+        # a person's fault to mend, stated in one line: the traceback would only bury it
+        log.error("failed after %.2f s: %s", time.monotonic() - start, error)
+        raise
     except BaseException:
         log.exception("failed after %.2f s", time.monotonic() - start)
         raise
