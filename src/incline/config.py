@@ -34,8 +34,8 @@ def check(config):
     job runs; what is left to run time is what only the job can know (a packing that jams, pockets
     too few for a second layer, a contact that overlaps mid-flight)."""
     _check_finite(config, "")
-    _check_beds(config)
     _check_references(config)
+    _check_beds(config)
     _check_grids(config)
     _check_balls(config)
     _check_figures(config)
@@ -91,18 +91,18 @@ def _check_beds(config):
 def _check_references(config):
     for section in ("campaigns", "traces"):
         for name, entry in config[section].items():
-            unknown = sorted(set(config["beds"].get(entry["bed"], {}).get("contact", {}))
-                             - set(ENGINE_CONTACT_KEYS.get(entry["engine"], ())))
-            if unknown:
-                raise ConfigError(f"beds.{entry['bed']}.contact.{unknown[0]} is not a contact property of "
-                                  f"{entry['engine']} (used by {section}.{name}); it has: "
-                                  f"{', '.join(ENGINE_CONTACT_KEYS.get(entry['engine'], ()))}")
             if entry["engine"] not in config["engines"]:
                 raise ConfigError(f"{section}.{name}.engine = {entry['engine']!r} is not a configured engine"
                                   f" (have: {', '.join(config['engines'])})")
             if entry["bed"] not in config["beds"]:
                 raise ConfigError(f"{section}.{name}.bed = {entry['bed']!r} is not a configured bed"
                                   f" (have: {', '.join(config['beds'])})")
+            unknown = sorted(set(config["beds"].get(entry["bed"], {}).get("contact", {}))
+                             - set(ENGINE_CONTACT_KEYS.get(entry["engine"], ())))
+            if unknown:
+                raise ConfigError(f"beds.{entry['bed']}.contact.{unknown[0]} is not a contact property of "
+                                  f"{entry['engine']} (used by {section}.{name}); it has: "
+                                  f"{', '.join(ENGINE_CONTACT_KEYS.get(entry['engine'], ()))}")
 
 
 def _check_grids(config):

@@ -25,7 +25,7 @@ CASES = {
     "figure naming a missing campaign": (lambda c: c["figures"]["fig01"].update(campaign="nowhere"),
                                          "figures.fig01.campaign"),
     # Limits the jobs themselves would reject (beds.generate, the engines, the bed diagnostics):
-    "height jitter above r_min": (lambda c: c["beds"]["sand"].update(height_jitter_mm=0.2),
+    "height jitter above r_min": (lambda c: c["beds"]["sand"].update(height_jitter_mm=c["beds"]["sand"]["r_min_mm"] + 0.05),
                                   "beds.sand.height_jitter_mm"),
     "bed shorter than two grains": (lambda c: c["beds"]["md"].update(length_cm=0.1), "beds.md.length_cm"),
     "bed narrower than two grains": (lambda c: c["beds"]["md"].update(width_cm=0.15), "beds.md.width_cm"),

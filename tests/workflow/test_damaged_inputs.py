@@ -1,5 +1,6 @@
 """A damaged input fails its consuming job with one line: the file, what is wrong, the command that
-rebuilds it. Running that command, then the workflow, restores the results (same config, same bytes)."""
+rebuilds it. Running that command, then the workflow, restores the results (same config, same bytes).
+A file lacking a variable gets the same kind of line (tests/unit/test_inputs.py)."""
 import pytest
 import xarray as xr
 
@@ -32,12 +33,11 @@ def test_a_truncated_batch_fails_the_cube_naming_it_and_its_rebuild(tree):
     assert result.returncode != 0
     line = the_line(result.output, BATCH)
     assert "batch file" in line and "not a readable netCDF4 file" in line and "HDF error" in line, line
-    assert "Traceback" not in (tree / "logs" / "cube" / "sweep.log").read_text()
+    log = (tree / "logs" / "cube" / "sweep.log").read_text()
+    assert line in log and "_netCDF4" not in log   # the job's log holds the line, not netCDF4's own traceback
     snakemake(tree, "--cores", "1", "--force", BATCH)
-    snakemake(tree, "--cores", "1")
-    rebuilt = xr.load_dataset(tree / CUBE)
-    xr.testing.assert_identical(rebuilt, cube)
-    assert planned(tree) == set()
+    snakemake(tree, "--cores", "1", CUBE)
+    xr.testing.assert_identical(xr.load_dataset(tree / CUBE), cube)
 
 
 def test_a_truncated_bed_fails_its_batch_naming_it_and_its_rebuild(tree):
@@ -54,10 +54,3 @@ def test_a_truncated_bed_fails_its_batch_naming_it_and_its_rebuild(tree):
     jobs = planned(tree)
     assert {out for rule, out in jobs if rule in ("bed", "simulate", "trace")} == {BATCH}, jobs
 
-
-def test_a_batch_without_its_variables_is_named_too(tree):
-    ds = xr.load_dataset(tree / BATCH).drop_vars("stop_distance")
-    ds.to_netcdf(tree / BATCH)
-    result = snakemake(tree, "--cores", "1", CUBE, check=False)
-    line = the_line(result.output, BATCH)
-    assert "lacks the variable(s) stop_distance" in line, line

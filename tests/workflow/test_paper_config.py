@@ -3,14 +3,17 @@ import json
 
 import yaml
 
-from conftest import snakemake
+from incline.config import bed_file
+
+from conftest import read_config, snakemake
 
 DUMP = '\nimport json\nopen("merged_config.json", "w").write(json.dumps(config))\n'
 
 
 def merged_config(workdir, *args):
     """The config the rules see, as Snakemake merged it (dumped while it parses the Snakefile)."""
-    snakemake(workdir, "-n", "results/beds/sand.nc", *args)   # --configfile takes every word after it
+    target = bed_file(read_config(workdir), "sand")   # the overlay keeps the beds: the same file either way
+    snakemake(workdir, "-n", target, *args)   # --configfile takes every word after it
     return json.loads((workdir / "merged_config.json").read_text())
 
 
