@@ -34,8 +34,8 @@ def check(config):
     job runs; what is left to run time is what only the job can know (a packing that jams, pockets
     too few for a second layer, a contact that overlaps mid-flight)."""
     _check_finite(config, "")
-    _check_references(config)
     _check_beds(config)
+    _check_references(config)
     _check_grids(config)
     _check_balls(config)
     _check_figures(config)
@@ -97,7 +97,7 @@ def _check_references(config):
             if entry["bed"] not in config["beds"]:
                 raise ConfigError(f"{section}.{name}.bed = {entry['bed']!r} is not a configured bed"
                                   f" (have: {', '.join(config['beds'])})")
-            unknown = sorted(set(config["beds"].get(entry["bed"], {}).get("contact", {}))
+            unknown = sorted(set(config["beds"][entry["bed"]].get("contact", {}))
                              - set(ENGINE_CONTACT_KEYS.get(entry["engine"], ())))
             if unknown:
                 raise ConfigError(f"beds.{entry['bed']}.contact.{unknown[0]} is not a contact property of "

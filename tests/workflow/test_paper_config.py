@@ -3,17 +3,14 @@ import json
 
 import yaml
 
-from incline.config import bed_file
-
-from conftest import read_config, snakemake
+from conftest import snakemake
 
 DUMP = '\nimport json\nopen("merged_config.json", "w").write(json.dumps(config))\n'
 
 
 def merged_config(workdir, *args):
     """The config the rules see, as Snakemake merged it (dumped while it parses the Snakefile)."""
-    target = bed_file(read_config(workdir), "sand")   # the overlay keeps the beds: the same file either way
-    snakemake(workdir, "-n", target, *args)   # --configfile takes every word after it
+    snakemake(workdir, "-n", "results/figures/fig01_stopping_histograms.png", *args)   # --configfile takes every word after it
     return json.loads((workdir / "merged_config.json").read_text())
 
 
