@@ -124,13 +124,15 @@ def test_editing_a_shared_figure_module_reruns_every_figure_that_imports_it(tree
 
 def test_editing_the_ball_record_reruns_all_but_the_beds(tree):
     """records.py is imported by both engines, the cubes and the fits: every batch, trace, cube, fit and what
-    follows reruns; the beds and their figures, which never touch a ball record, do not."""
+    follows reruns; the beds, which never touch a ball record, do not. The bed figures do: they draw with
+    figures._common, which imports records (for TRAPPED)."""
     with open(tree / "src" / "incline" / "records.py", "a") as handle:
         handle.write("\n# an edit\n")
     config = read_config(tree)
     campaigns = set(config["campaigns"])
     expected = set().union(*(batch_outputs(config, c) for c in campaigns))
-    assert planned(tree) == expected | trace_jobs(config) | downstream(config, campaigns, traces=True)
+    bed_figures = {("bed_figure", f"results/figures/bed_{bed}.png") for bed in config["beds"]}
+    assert planned(tree) == expected | trace_jobs(config) | downstream(config, campaigns, traces=True) | bed_figures
 
 
 def cube_targets(config):
