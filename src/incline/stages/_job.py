@@ -78,7 +78,8 @@ def _job_log(path, name):
         log.info("done in %.2f s", time.monotonic() - start)
     except DamagedInput as error:
         # a person's fault to mend, stated in one line: the traceback would only bury it
-        log.error("failed after %.2f s: %s", time.monotonic() - start, error)
+        kind = f"{type(error).__module__}.{type(error).__qualname__}"
+        log.error("failed after %.2f s\n%s: %s", time.monotonic() - start, kind, error)
         raise
     except BaseException:
         log.exception("failed after %.2f s", time.monotonic() - start)
