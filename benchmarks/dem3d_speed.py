@@ -97,6 +97,90 @@ def _project_contacts(n, normal_x, normal_z, overlap, dt, k, eta, kt, etat, mu, 
     return fx + fy + fz + tx + ty + tz
 
 
+@njit
+def _reference_steps(n, dt, R, m, inertia, gx, gz, k, eta, kt, mu, cx, cy, cz, cr, px, py, pz, vx):
+    """The floor of a whole step: velocity Verlet of a ball touching fixed spheres (cx, cy, cz, cr) and
+    the flat base z = 0, each contact the reference one above (its spring in a small array), written
+    minimally. Unlike _reference_contacts, each step depends on the last (the loop-carried latency of
+    a real integrator); no neighbour list, sheet, rolling resistance, event or stop bookkeeping."""
+    nc = cx.size
+    sx = np.zeros(nc + 1)
+    sy = np.zeros(nc + 1)
+    sz = np.zeros(nc + 1)
+    vy = vz = wx = wy = wz = 0.0
+    ax, ay, az = gx, 0.0, gz
+    alx = aly = alz = 0.0
+    h = 0.5 * dt
+    contacts = 0
+    for _ in range(n):
+        hx, hy, hz = vx + h * ax, vy + h * ay, vz + h * az
+        hwx, hwy, hwz = wx + h * alx, wy + h * aly, wz + h * alz
+        px += dt * hx
+        py += dt * hy
+        pz += dt * hz
+        ux, uy, uz = hx + h * ax, hy + h * ay, hz + h * az
+        fx, fy, fz, tx, ty, tz = 0.0, 0.0, gz * m, 0.0, 0.0, 0.0
+        fx = gx * m
+        for c in range(nc + 1):
+            if c < nc:
+                ex, ey, ez = px - cx[c], py - cy[c], pz - cz[c]
+                lim = R + cr[c]
+                d2 = ex * ex + ey * ey + ez * ez
+                if d2 >= lim * lim:
+                    sx[c] = sy[c] = sz[c] = 0.0
+                    continue
+                d = math.sqrt(d2)
+                inv = 1.0 / d
+                nx_, ny_, nz_, delta = ex * inv, ey * inv, ez * inv, lim - d
+            else:
+                if pz >= R:
+                    sx[c] = sy[c] = sz[c] = 0.0
+                    continue
+                nx_, ny_, nz_, delta = 0.0, 0.0, 1.0, R - pz
+            contacts += 1
+            cvx = ux - R * (hwy * nz_ - hwz * ny_)
+            cvy = uy - R * (hwz * nx_ - hwx * nz_)
+            cvz = uz - R * (hwx * ny_ - hwy * nx_)
+            vn = cvx * nx_ + cvy * ny_ + cvz * nz_
+            fn = k * delta - eta * vn
+            vtx, vty, vtz = cvx - vn * nx_, cvy - vn * ny_, cvz - vn * nz_
+            sn = sx[c] * nx_ + sy[c] * ny_ + sz[c] * nz_
+            qx, qy, qz = sx[c] - sn * nx_ + vtx * dt, sy[c] - sn * ny_ + vty * dt, sz[c] - sn * nz_ + vtz * dt
+            ftx, fty, ftz = -kt * qx, -kt * qy, -kt * qz
+            ft2 = ftx * ftx + fty * fty + ftz * ftz
+            flim = mu * fn
+            if ft2 > flim * flim:
+                f = flim / math.sqrt(ft2)
+                ftx, fty, ftz = ftx * f, fty * f, ftz * f
+                qx, qy, qz = -ftx / kt, -fty / kt, -ftz / kt
+            sx[c], sy[c], sz[c] = qx, qy, qz
+            fx += fn * nx_ + ftx
+            fy += fn * ny_ + fty
+            fz += fn * nz_ + ftz
+            tx += -R * (ny_ * ftz - nz_ * fty)
+            ty += -R * (nz_ * ftx - nx_ * ftz)
+            tz += -R * (nx_ * fty - ny_ * ftx)
+        ax, ay, az = fx / m, fy / m, fz / m
+        alx, aly, alz = tx / inertia, ty / inertia, tz / inertia
+        vx, vy, vz = hx + h * ax, hy + h * ay, hz + h * az
+        wx, wy, wz = hwx + h * alx, hwy + h * aly, hwz + h * alz
+    return contacts, px + py + pz + vx + wx + wy + wz
+
+
+def step_floor(params, R, theta_deg, grains, start, repeat, n=2_000_000):
+    """ns per step of _reference_steps and its contacts per step: a ball at start (rolling at 0.1 m/s
+    on the base when grains is empty, or left at rest among them)."""
+    m = params.density * 4 / 3 * math.pi * R**3
+    k, eta, kt, _ = dem3d.contact_constants(params, m)
+    th = math.radians(theta_deg)
+    gx, gz = params.g * math.sin(th), -params.g * math.cos(th)
+    cx, cy, cz, cr = (np.asarray(a, dtype=np.float64) for a in grains)
+    args = (params.time_step, R, m, 0.4 * m * R * R, gx, gz, k, eta, kt, params.mu, cx, cy, cz, cr, *start)
+    _reference_steps(10, *args)
+    t, (contacts, _) = best(lambda: _reference_steps(n, *args), repeat)
+    return t / n * 1e9, contacts / n
+
+
 def contact_floor(params, R, repeat, n=5_000_000):
     """ns per evaluation of the reference contact and of the project's, in the same run."""
     m = params.density * 4 / 3 * math.pi * R**3
@@ -140,6 +224,9 @@ def main():
     t, ds = best(roll, args.repeat)
     one = t / ds.attrs['n_contact_steps'] * 1e9
     print(f"contact, rolling on the base (1 contact):      {one:7.1f} ns/step   ({one / ref:.2f} x reference)")
+    floor1, per = step_floor(P, R, 2.0, ([], [], [], []), (0.01, 0.01, R - 1e-9, 0.0), args.repeat)
+    print(f"  reference step, same motion ({per:.2f} contacts): {floor1:7.1f} ns/step   "
+          f"(project {one / floor1:.2f} x reference step)")
     pb = pocket_bed()
     h = math.sqrt((R + 0.5e-3) ** 2 - 4 * 0.5e-3**2 / 3)
     rest = lambda: dem3d.trace(pb, 2 * R, 1.0, [0.005, 0.005, 0.5e-3 + h], [0, 0, 0], [0, 0, 0], P,
@@ -148,6 +235,10 @@ def main():
     t, ds = best(rest, args.repeat)
     three = t / ds.attrs['n_contact_steps'] * 1e9
     print(f"contact, resting in a pocket (3 contacts):     {three:7.1f} ns/step   ({three / (3 * ref):.2f} x 3 references)")
+    grains = (pb.x.values, pb.y.values, pb.z.values, pb.r.values)
+    floor3, per = step_floor(P, R, 1.0, grains, (0.005, 0.005, 0.5e-3 + h, 0.0), args.repeat)
+    print(f"  reference step, same pocket ({per:.2f} contacts): {floor3:7.1f} ns/step   "
+          f"(project {three / floor3:.2f} x reference step)")
 
     t0 = time.process_time()
     sand = beds.generate(args.length, 0.02, 0.20e-3, 0.25e-3, 0.8, 1)
