@@ -32,6 +32,11 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 PREAMBLE = "import pickle, snakemake.logging, snakemake.iocontainers"
 ENGINE_RULES = {"simulate": ("dem3d batch", "bds2d batch"), "trace": ("dem3d trace",)}
+# what Snakemake's shell sets for a job of one thread (every rule here has threads: 1); without it
+# OpenBLAS starts a thread per core at numpy's import, which costs CPU time no job pays
+JOB_ENV = dict(os.environ, NUMBA_NUM_THREADS="1", **{name: "1" for name in (
+    "OMP_NUM_THREADS", "GOTO_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "VECLIB_MAXIMUM_THREADS",
+    "NUMEXPR_NUM_THREADS")})
 
 KERNEL_PROBE = textwrap.dedent("""
     import sys, time
@@ -71,7 +76,7 @@ def timed(argv, repeat):
     for _ in range(repeat):
         before = resource.getrusage(resource.RUSAGE_CHILDREN)
         start = time.perf_counter()
-        subprocess.run(argv, check=True, stdout=subprocess.DEVNULL)
+        subprocess.run(argv, check=True, stdout=subprocess.DEVNULL, env=JOB_ENV)
         walls.append(time.perf_counter() - start)
         after = resource.getrusage(resource.RUSAGE_CHILDREN)
         cpus.append(after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime)
@@ -83,7 +88,7 @@ def kernel_load(name, bed, statement, repeat):
     runs = []
     for _ in range(repeat):
         out = subprocess.run([sys.executable, "-c", KERNEL_PROBE, name, str(bed), statement], check=True,
-                             capture_output=True, text=True, env=dict(os.environ, NUMBA_NUM_THREADS="1"))
+                             capture_output=True, text=True, env=JOB_ENV)
         runs.append([float(x) for x in out.stdout.split()[-2:]])
     return min(r[0] for r in runs), min(r[1] for r in runs)
 
