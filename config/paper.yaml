@@ -4,6 +4,11 @@
 # paper run's bed too. 700 balls per point where the paper released 20 balls x 35 times, 100 balls for
 # Fig. 5 (as the default), 60 per speed for the MD of Fig. 9; denser angle grids near theta_T.
 #   snakemake --cores N --configfile config/paper.yaml
+# Batches of 100 balls, as many as the smallest point holds (Fig. 5): a job costs about a second before
+# its first ball, and 50-ball batches would make 1568 simulation jobs of this run, 100-ball ones half
+# as many. (Batches of another size draw other launch positions, so this run shares no batch with the
+# default one.)
+batch_size: 100
 campaigns:
   histograms:        # Fig. 1
     n_balls: 700

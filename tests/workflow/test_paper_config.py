@@ -21,8 +21,9 @@ def test_paper_run_uses_the_default_beds_and_engines(workflow_copy):
     assert not {"beds", "engines", "figures", "traces"} & set(overlay)
     default = merged_config(workflow_copy)
     paper = merged_config(workflow_copy, "--configfile", "config/paper.yaml")
-    for section in ("beds", "engines", "traces", "figures", "seed", "batch_size"):
+    for section in ("beds", "engines", "traces", "figures", "seed"):
         assert paper[section] == default[section], section
+    assert paper["batch_size"] == overlay["batch_size"]     # bigger batches, fewer jobs: the only setting it changes
     assert set(paper["campaigns"]) == set(default["campaigns"])
     for name, campaign in paper["campaigns"].items():
         ours = overlay["campaigns"].get(name, {})
