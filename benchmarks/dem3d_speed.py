@@ -6,8 +6,11 @@ shared machine wall time is noisier. The first call of each kernel compiles (cac
 every case is run once before it is timed.
 
 Cases
-- contact: a 2 mm ball rolling on the flat base at 2° (one contact every step), and resting in a
-  three-grain pocket (three contacts every step);
+- contact: the reference contact (minimal, inputs precomputed) and the project's, in the same loop;
+- steps: a 2 mm ball rolling on the flat base at 2° (one contact every step), and resting in a
+  three-grain pocket (three contacts every step), each beside the reference step of the same motion (a
+  minimal velocity-Verlet step with the reference contact: the floor of a step whose forces depend on
+  the last step's, which the contact loop alone does not see);
 - flight: a 2 mm elastic ball bouncing 5 mm high over the sand bed, stepped (jumps off: the cost of an
   airborne step) and jumped (the cost per simulated airborne step with exact ballistic jumps);
 - reference points: D=2 mm, θ=3.5°, X_i=0.2 cm on sand; D=10.3 mm, θ=2°, X_i=10.5 cm on sand; D=5 mm,

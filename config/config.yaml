@@ -40,7 +40,7 @@ engines:
   dem3d:
     e_n: 0.6
     mu: 0.13
-    t_c_s: 1.0e-4        # the largest with results indistinguishable from t_c/2 (benchmarks/README.md, convergence)
+    t_c_s: 1.0e-4        # the calibration's; t_c/2 shifts L by <1% (10.3 mm) to 6% (2 mm): benchmarks/README.md
     dt_per_t_c: 0.02
     contact_law: linear
     clip_normal_force: false   # F_n may pull at the end of a contact, so the restitution is exactly e_n
