@@ -20,6 +20,13 @@ def batch_outputs(config, campaign, batches=None):
             for D, t, X in grid.campaign_points(config, campaign) for b in (batches or range(n))}
 
 
+def restamped(tree, edited):
+    """The code_stamp jobs an edit to src/<edited> replans: those whose stamp lists the file."""
+    path = f"src/{edited}"
+    return {("code_stamp", str(stamp.relative_to(tree))) for stamp in (tree / "results" / "code").glob("*.sha256")
+            if any(line.split("  ", 1)[1] == path for line in stamp.read_text().splitlines())}
+
+
 def downstream(config, campaigns, traces=False):
     """The cube, fit, figure, table and scorecard jobs that follow from changed campaigns/traces."""
     from incline.figures import FIGURES
@@ -102,13 +109,15 @@ def test_editing_the_dem3d_source_reruns_dem3d_work_only(tree):
     config = read_config(tree)
     campaigns = dem3d_campaigns(config)
     expected = set().union(*(batch_outputs(config, c) for c in campaigns))
-    assert planned(tree) == expected | trace_jobs(config) | downstream(config, campaigns, traces=True)
+    assert planned(tree) == (expected | trace_jobs(config) | downstream(config, campaigns, traces=True)
+                             | restamped(tree, "incline/dem3d/kernel.py"))
 
 
 def test_editing_a_figure_module_reruns_that_figure_only(tree):
     with open(tree / "src" / "incline" / "figures" / "stopping_histograms.py", "a") as handle:
         handle.write("\n# an edit\n")
-    assert planned(tree) == {("figure_fig01", "results/figures/fig01_stopping_histograms.png")}
+    assert planned(tree) == ({("figure_fig01", "results/figures/fig01_stopping_histograms.png")}
+                             | restamped(tree, "incline/figures/stopping_histograms.py"))
 
 
 @pytest.mark.parametrize("module, figs", [("median_vs_theta", ("fig04", "fig05")),
@@ -119,7 +128,8 @@ def test_editing_a_shared_figure_module_reruns_every_figure_that_imports_it(tree
     from incline.figures import FIGURES
     with open(tree / "src" / "incline" / "figures" / f"{module}.py", "a") as handle:
         handle.write("\n# an edit\n")
-    assert planned(tree) == {(f"figure_{fig}", f"results/figures/{fig}_{FIGURES[fig]}.png") for fig in figs}
+    assert planned(tree) == ({(f"figure_{fig}", f"results/figures/{fig}_{FIGURES[fig]}.png") for fig in figs}
+                             | restamped(tree, f"incline/figures/{module}.py"))
 
 
 def test_editing_the_ball_record_reruns_all_but_the_beds(tree):
@@ -132,7 +142,30 @@ def test_editing_the_ball_record_reruns_all_but_the_beds(tree):
     campaigns = set(config["campaigns"])
     expected = set().union(*(batch_outputs(config, c) for c in campaigns))
     bed_figures = {("bed_figure", f"results/figures/bed_{bed}.png") for bed in config["beds"]}
-    assert planned(tree) == expected | trace_jobs(config) | downstream(config, campaigns, traces=True) | bed_figures
+    assert planned(tree) == (expected | trace_jobs(config) | downstream(config, campaigns, traces=True) | bed_figures
+                             | restamped(tree, "incline/records.py"))
+
+
+def test_a_touched_source_with_the_same_bytes_reruns_nothing(tree):
+    """A checkout that rewrites a file as it was (newer mtime, same content) reruns no job: Snakemake
+    compares the checksum of a newer input with the one it recorded (profiles/default:
+    max-checksum-file-size), so not even the file's code stamp is rebuilt."""
+    import os
+    kernel = tree / "src" / "incline" / "dem3d" / "kernel.py"
+    later = kernel.stat().st_mtime + 60
+    os.utime(kernel, (later, later))
+    assert planned(tree) == set()
+
+
+def test_each_rule_lists_one_code_stamp_not_its_source_files(tree):
+    """A job's code input is its rule's stamp (a digest per source file), so the scheduler's work per pass
+    does not grow with the number of source files times the number of ready batches."""
+    out = snakemake(tree, "-n", "--cores", "1", "--forcerun", "simulate").output.splitlines()
+    inputs = [out[i + 1].split(":", 1)[1] for i, line in enumerate(out[:-1])
+              if line.strip() in ("rule simulate:", "localrule simulate:")]
+    assert inputs and all("results/code/stages.simulate+" in i and "src/" not in i for i in inputs)
+    stamp = (tree / "results" / "code" / "stages.simulate+dem3d.sha256").read_text()
+    assert "  src/incline/dem3d/kernel.py\n" in stamp
 
 
 def cube_targets(config):

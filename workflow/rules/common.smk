@@ -35,9 +35,25 @@ wildcard_constraints:
 
 
 def code(*modules):
-    """The src/ files that incline.<modules> import, transitively, found by reading them: editing one
-    reruns exactly the jobs that use it. Name a module the code picks at run time (an engine, a plot)."""
-    return deps.code_files(*(f"incline.{m}" for m in modules), src=SRC)
+    """The stamp of the src/ files that incline.<modules> import, transitively, found by reading them
+    (rule code_stamp): editing one reruns exactly the jobs that use it. Name a module the code picks at
+    run time (an engine, a plot)."""
+    return f"results/code/{'+'.join(modules)}.sha256"
+
+
+localrules:
+    code_stamp,
+
+
+rule code_stamp:
+    input:
+        lambda w: deps.code_files(*(f"incline.{m}" for m in w.modules.split("+")), src=SRC),
+    output:
+        "results/code/{modules}.sha256",
+    wildcard_constraints:
+        modules=r"[A-Za-z0-9_.+]+",
+    run:
+        deps.write_stamp(input, output[0])
 
 
 def plain(value):

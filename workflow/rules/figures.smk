@@ -15,11 +15,11 @@ def figure_targets():
 
 def figure_inputs(fig):
     options = config["figures"][fig]
-    code_files = code("stages.figure", f"figures.{FIGURES[fig]}")
+    stamp = code("stages.figure", f"figures.{FIGURES[fig]}")
     if "traces" in options:
-        return {"traces": trace_paths(options["traces"]), "code": code_files}
+        return {"traces": trace_paths(options["traces"]), "code": stamp}
     name = options["campaign"]
-    return {"cube": f"results/cubes/{name}.nc", "fit": f"results/fits/{name}.nc", "code": code_files}
+    return {"cube": f"results/cubes/{name}.nc", "fit": f"results/fits/{name}.nc", "code": stamp}
 
 
 # One rule per paper figure, so each output carries its own report caption (captions take no wildcards).

@@ -2,7 +2,7 @@
 source (nothing is imported or run), so that a rule can list them as inputs and an edit to any of
 them reruns exactly the jobs that use it.
 
-Public: code_files.
+Public: code_files, write_stamp.
 An import counts wherever it is written (at the top, inside a function, lazily), together with the
 packages it runs (each parent's __init__.py) and the data files shipped in those packages' folders
 (a style sheet). A module named only at run time (importlib.import_module, an engine picked by name)
@@ -10,7 +10,10 @@ is invisible to this reading: the rule passes it as one more root.
 """
 import ast
 import functools
+import hashlib
 from pathlib import Path
+
+from incline import output
 
 PACKAGE = "incline"
 
@@ -22,6 +25,17 @@ def code_files(*roots, src="src"):
     src: the folder holding the `incline` package, as the rules name it.
     """
     return sorted(_closure(tuple(roots), str(src)))
+
+
+def write_stamp(files, path):
+    """Write the SHA-256 of each file, one `digest  path` line per file in the order given, to path.
+
+    A rule's code files reach its jobs through this one stamp instead of a list of inputs per job: the
+    scheduler's work per pass grows with every ready job's inputs (tens of source files times hundreds of
+    batches), and the stamp changes exactly when one of the files does.
+    """
+    lines = [f"{hashlib.sha256(Path(f).read_bytes()).hexdigest()}  {f}\n" for f in files]
+    output.write_text(path, "".join(lines))
 
 
 @functools.cache
