@@ -1,8 +1,12 @@
 """Workflow fixtures: a private copy of the workflow in a temporary folder, and a planner.
 
-The copy holds Snakefile, workflow/, config/, profiles/ and src/ (the rules list src/ files as
-inputs), so tests can edit any of them without touching the checkout.
+The copy holds Snakefile, workflow/, config/, profiles/ and src/ (the rules' code stamps digest src/
+files), so tests can edit any of them without touching the checkout. src/ keeps its __pycache__ folders
+and the files their times, so the copy's jobs load the checkout's compiled numba kernels instead of
+compiling their own (numba keys its cache to the source file's time and size).
 """
+import fcntl
+import os
 import re
 import shutil
 import subprocess
@@ -23,7 +27,7 @@ def copy_workflow(dest):
     for name in COPIED:
         source = ROOT / name
         if source.is_dir():
-            shutil.copytree(source, dest / name, ignore=shutil.ignore_patterns("__pycache__", "*.egg-info"))
+            shutil.copytree(source, dest / name, ignore=shutil.ignore_patterns("*.egg-info"))
         else:
             shutil.copy2(source, dest / name)
     return dest
@@ -77,9 +81,21 @@ def tiny_copy(dest):
 
 @pytest.fixture(scope="session")
 def tiny_finished(tmp_path_factory):
-    """The tiny workflow, run to the end once with `--cores 2` (shared: treat it as read-only)."""
-    workdir = tiny_copy(tmp_path_factory.mktemp("finished") / "wf")
-    snakemake(workdir, "--cores", "2")
+    """The tiny workflow, run to the end once with `--cores 2` (shared: treat it as read-only).
+
+    Once per test session, not once per pytest-xdist worker: the workers share the parent of their
+    temporary folders, and the first to take the lock runs it there."""
+    root = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        root = root.parent
+    workdir = root / "tiny_finished" / "wf"
+    with open(root / "tiny_finished.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (root / "tiny_finished" / "done").exists():
+            shutil.rmtree(workdir.parent, ignore_errors=True)
+            tiny_copy(workdir)
+            snakemake(workdir, "--cores", "2")
+            (root / "tiny_finished" / "done").touch()
     return workdir
 
 
