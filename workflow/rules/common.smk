@@ -1,4 +1,6 @@
 # Config validation and the helpers every rule file shares: paths, grid, seeds, code dependencies.
+from pathlib import Path
+
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
@@ -50,10 +52,13 @@ rule code_stamp:
         lambda w: deps.code_files(*(f"incline.{m}" for m in w.modules.split("+")), src=SRC),
     output:
         "results/code/{modules}.sha256",
+    log:
+        "logs/code/{modules}.log",
     wildcard_constraints:
         modules=r"[A-Za-z0-9_.+]+",
     run:
         deps.write_stamp(input, output[0])
+        Path(log[0]).write_text(f"{len(input)} source files digested into {output[0]}\n")
 
 
 def plain(value):
