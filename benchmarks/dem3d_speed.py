@@ -122,8 +122,8 @@ def _reference_steps(n, dt, R, m, inertia, gx, gz, k, eta, kt, mu, cx, cy, cz, c
         py += dt * hy
         pz += dt * hz
         ux, uy, uz = hx + h * ax, hy + h * ay, hz + h * az
-        fx, fy, fz, tx, ty, tz = 0.0, 0.0, gz * m, 0.0, 0.0, 0.0
-        fx = gx * m
+        fx, fy, fz = gx * m, 0.0, gz * m
+        tx = ty = tz = 0.0
         for c in range(nc + 1):
             if c < nc:
                 ex, ey, ez = px - cx[c], py - cy[c], pz - cz[c]

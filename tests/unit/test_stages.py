@@ -107,6 +107,25 @@ def test_a_missing_module_is_named(at_root):
         deps.code_files("incline.nowhere")
 
 
+def test_a_stamp_changes_exactly_when_a_file_does(tmp_path):
+    """The code stamp is one SHA-256 per file: same bytes, same stamp; one byte more, another stamp."""
+    import hashlib
+    files = [tmp_path / "a.py", tmp_path / "b.py"]
+    for f in files:
+        f.write_text(f"# {f.name}\n")
+    stamp = tmp_path / "code" / "x.sha256"
+    deps.write_stamp([str(f) for f in files], stamp)
+    first = stamp.read_text()
+    assert first.splitlines()[0] == f"{hashlib.sha256(b'# a.py' + bytes([10])).hexdigest()}  {files[0]}"
+    files[1].write_text("# b.py\n")       # rewritten as it was
+    deps.write_stamp([str(f) for f in files], stamp)
+    assert stamp.read_text() == first
+    files[1].write_text("# b.py \n")
+    deps.write_stamp([str(f) for f in files], stamp)
+    lines, before = stamp.read_text().splitlines(), first.splitlines()
+    assert lines[0] == before[0] and lines[1] != before[1]
+
+
 STAGES = sorted(p.stem for p in (ROOT / "src" / "incline" / "stages").glob("[a-z]*.py") if p.stem != "deps")
 
 
