@@ -105,7 +105,10 @@ def _reference_steps(n, dt, R, m, inertia, gx, gz, k, eta, kt, mu, cx, cy, cz, c
     """The floor of a whole step: velocity Verlet of a ball touching fixed spheres (cx, cy, cz, cr) and
     the flat base z = 0, each contact the reference one above (its spring in a small array), written
     minimally. Unlike _reference_contacts, each step depends on the last (the loop-carried latency of
-    a real integrator); no neighbour list, sheet, rolling resistance, event or stop bookkeeping."""
+    a real integrator); no neighbour list, sheet, rolling resistance, event or stop bookkeeping.
+    The contact is written out again rather than shared with _reference_contacts through a helper:
+    a helper returning its nine numbers made both references 9-10% slower (measured 2026-12-16:
+    11.6 → 12.7 ns, 24.1 → 26.5 and 68.5 → 75.4 ns per step), i.e. it would raise the floor."""
     nc = cx.size
     sx = np.zeros(nc + 1)
     sy = np.zeros(nc + 1)

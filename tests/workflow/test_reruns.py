@@ -157,13 +157,21 @@ def test_a_touched_source_with_the_same_bytes_reruns_nothing(tree):
     assert planned(tree) == set()
 
 
-def test_each_rule_lists_one_code_stamp_not_its_source_files(tree):
+def test_no_job_but_a_code_stamp_lists_a_source_file(tree):
     """A job's code input is its rule's stamp (a digest per source file), so the scheduler's work per pass
     does not grow with the number of source files times the number of ready batches."""
-    out = snakemake(tree, "-n", "--cores", "1", "--forcerun", "simulate").output.splitlines()
-    inputs = [out[i + 1].split(":", 1)[1] for i, line in enumerate(out[:-1])
-              if line.strip() in ("rule simulate:", "localrule simulate:")]
-    assert inputs and all("results/code/stages.simulate+" in i and "src/" not in i for i in inputs)
+    out = snakemake(tree, "-n", "--cores", "1", "--forceall").output.splitlines()
+    inputs = {}
+    for i, line in enumerate(out[:-1]):
+        rule = line.strip().removeprefix("local").removeprefix("rule ").rstrip(":")
+        if line.strip().startswith(("rule ", "localrule ")) and out[i + 1].strip().startswith("input:"):
+            inputs.setdefault(rule, []).append(out[i + 1].split(":", 1)[1])
+    assert {"simulate", "cube", "fit", "figure_fig01", "code_stamp"} <= set(inputs)
+    for rule, lines in inputs.items():
+        if rule == "code_stamp":
+            assert all("src/incline/" in i for i in lines)
+        elif rule != "all":     # the default target runs no code
+            assert all("results/code/" in i and "src/" not in i for i in lines), rule
     stamp = (tree / "results" / "code" / "stages.simulate+dem3d.sha256").read_text()
     assert "  src/incline/dem3d/kernel.py\n" in stamp
 
