@@ -12,7 +12,8 @@ from incline.launch import runup_from_speed
 from incline.provenance import config_hash
 
 # the contact properties a bed may set for each engine (beds.<name>.contact)
-ENGINE_CONTACT_KEYS = {"dem3d": ("e_n", "mu", "mu_roll", "roll_lever"), "bds2d": ("e_n", "mu")}
+ENGINE_CONTACT_KEYS = {"dem3d": ("e_n", "mu", "t_c_s", "mu_roll", "roll_lever", "roll_spring", "roll_stiffness"),
+                       "bds2d": ("e_n", "mu")}
 
 
 class ConfigError(ValueError):
@@ -175,7 +176,8 @@ def _check_dem3d_ball(settings, key, bed_name, bed, D_list):
             math.pi ** 2 + math.log(settings["e_n"]) ** 2)
         D = min(D_list)
         if sag_mm >= _MAX_OVERLAP * D / 2:
-            raise ConfigError(f"engines.dem3d.t_c_s = {settings['t_c_s']} is too soft for {key}.D_mm = {D}"
+            raise ConfigError(f"t_c_s = {settings['t_c_s']} (engines.dem3d or beds.{bed_name}.contact) is too soft"
+                              f" for {key}.D_mm = {D}"
                               f" (e_n = {settings['e_n']} on beds.{bed_name}):"
                               f" a ball at rest sinks {sag_mm:.3g} mm, beyond the kernel's overlap limit of"
                               f" {_MAX_OVERLAP:g} R = {_MAX_OVERLAP * D / 2:.3g} mm (shorten t_c_s)")

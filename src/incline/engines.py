@@ -44,6 +44,8 @@ def params(engine, settings):
             mu_roll=settings.get("mu_roll", dem3d.Params.mu_roll),
             roll_lever=settings.get("roll_lever", dem3d.Params.roll_lever),
             roll_damping=settings.get("roll_damping", dem3d.Params.roll_damping),
+            roll_spring=settings.get("roll_spring", dem3d.Params.roll_spring),
+            roll_stiffness=settings.get("roll_stiffness", dem3d.Params.roll_stiffness),
         )
     if engine == "bds2d":
         return bds2d.Params(e_n=settings["e_n"], mu=settings["mu"], g=settings.get("g_m_s2", constants.G),

@@ -36,11 +36,13 @@ def roll(params, D, theta, v0, t_max, sample_dt=1e-3):
                        [0, v0 / R, 0], params, t_max=t_max, sample_dt=sample_dt, stop_rule=False)
 
 
+@pytest.mark.parametrize("spring", ["ai2011", "epsd2"])
 @pytest.mark.parametrize("lever", ["ball", "reduced"])
 @pytest.mark.parametrize("theta", [0.0, 1.5])
-def test_rolling_deceleration_on_the_base(lever, theta):
-    """Rolling at full mobilisation: dv/dt = -(5/7) g (μ_r cos θ − sin θ) within 1%."""
-    params = dem3d.Params(mu_roll=MU_ROLL, roll_lever=lever)
+def test_rolling_deceleration_on_the_base(lever, theta, spring):
+    """Rolling at full mobilisation: dv/dt = -(5/7) g (μ_r cos θ − sin θ) within 1%, whatever the
+    rolling spring's stiffness (the cap, not k_r, sets the torque)."""
+    params = dem3d.Params(mu_roll=MU_ROLL, roll_lever=lever, roll_spring=spring)
     ds = roll(params, 2e-3, theta, 0.2, t_max=0.3)
     t = ds.time.values
     sel = (t > 0.02) & (t < 0.25)
@@ -50,11 +52,12 @@ def test_rolling_deceleration_on_the_base(lever, theta):
     assert acc == pytest.approx(expected, rel=0.01)
 
 
+@pytest.mark.parametrize("spring", ["ai2011", "epsd2"])
 @pytest.mark.parametrize("D", [2e-3, 10.3e-3])
-def test_static_hold_below_and_release_above_the_rolling_angle(D):
+def test_static_hold_below_and_release_above_the_rolling_angle(D, spring):
     """At rest on the base: held at atan(μ_r) − 0.2° (creep < 1 µm in 1 s), rolls away at + 0.2°."""
     critical = math.degrees(math.atan(MU_ROLL))
-    params = dem3d.Params(mu_roll=MU_ROLL)
+    params = dem3d.Params(mu_roll=MU_ROLL, roll_spring=spring)
     moved = {}
     for offset in (-0.2, 0.2):
         theta = critical + offset
@@ -113,11 +116,28 @@ def test_reduced_lever_holds_less_than_the_ball_lever():
     assert distance["ball"] < 0.5 * distance["reduced"]
 
 
+def test_rolling_spring_conventions():
+    """epsd2 (LIGGGHTS) sets k_r = k_t lever² = 2/7 k lever² with no dashpot: 1/(7.875 μ_r²) times Ai et al.'s
+    2.25 μ_r² lever² k (79× at μ_r 0.04); roll_stiffness scales either."""
+    m, R, k = 3.3e-5, 1e-3, 100.0
+    ai = dem3d.rolling_constants(dem3d.Params(mu_roll=0.04), m, R, k)
+    epsd2 = dem3d.rolling_constants(dem3d.Params(mu_roll=0.04, roll_spring="epsd2"), m, R, k)
+    assert epsd2 == (pytest.approx(2 / 7 * k, rel=1e-15), 0.0)
+    assert epsd2[0] / ai[0] == pytest.approx(1 / (7.875 * 0.04**2), rel=1e-12)
+    scaled = dem3d.rolling_constants(dem3d.Params(mu_roll=0.04, roll_stiffness=4.0), m, R, k)
+    assert scaled[0] == pytest.approx(4 * ai[0], rel=1e-15)
+    assert scaled[1] == pytest.approx(2 * ai[1], rel=1e-15)    # c_r ∝ sqrt(k_r): the same damping ratio
+
+
 def test_params_reject_bad_rolling_fields():
     with pytest.raises(ValueError, match="roll_lever"):
         dem3d.Params(roll_lever="contact")
     with pytest.raises(ValueError, match="mu_roll"):
         dem3d.Params(mu_roll=-0.01)
+    with pytest.raises(ValueError, match="roll_spring"):
+        dem3d.Params(roll_spring="epsd3")
+    with pytest.raises(ValueError, match="roll_stiffness"):
+        dem3d.Params(roll_stiffness=0.0)
 
 
 def test_rolling_off_reproduces_the_reference_bit_for_bit():

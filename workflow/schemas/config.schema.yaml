@@ -49,8 +49,11 @@ properties:
           properties:
             e_n: {type: number, exclusiveMinimum: 0, maximum: 1}
             mu: {type: number, minimum: 0}
+            t_c_s: {type: number, exclusiveMinimum: 0, description: "contact time on this bed (the adhesive's compliance)"}
             mu_roll: {type: number, minimum: 0, maximum: 1}
             roll_lever: {enum: [ball, reduced]}
+            roll_spring: {enum: [ai2011, epsd2]}
+            roll_stiffness: {type: number, exclusiveMinimum: 0}
 
   engines:
     type: object
@@ -81,6 +84,10 @@ properties:
                        description: "lever arm: the ball's radius R, or the pair's reduced radius R r/(R + r)"}
           roll_damping: {type: number, minimum: 0, maximum: 1, default: 0.3,
                          description: "damping ratio of the rolling spring below its cap"}
+          roll_spring: {enum: [ai2011, epsd2], default: ai2011,
+                        description: "rolling stiffness: ai2011 (2.25 mu_roll^2 lever^2 k_n, dashpot) or epsd2 (k_t lever^2, no dashpot)"}
+          roll_stiffness: {type: number, exclusiveMinimum: 0, default: 1.0,
+                           description: "a factor on the convention's rolling stiffness"}
           batch_size: {type: integer, minimum: 1, description: "balls per batch file for this engine"}
       bds2d:
         type: object

@@ -69,10 +69,18 @@ def contact_constants(params, mass):
 
 
 def rolling_constants(params, mass, R, k):
-    """(k_r / lever², c_r / lever) of the EPSD rolling spring, Ai et al. (2011): k_r = 2.25 μ_r² lever² k
-    and c_r = 2 η_r sqrt(I_r k_r), I_r = I + m R² = 7/5 m R² the ball's rolling inertia about the contact
-    (the partner is fixed). For hertz the kernel scales k by the tangent stiffness 1.5 √δ."""
-    kr0 = 2.25 * params.mu_roll**2 * k
+    """(k_r / lever², c_r / lever) of the EPSD rolling spring; for hertz the kernel scales k by the
+    tangent stiffness 1.5 √δ (and so k_r, whichever convention).
+
+    roll_spring "ai2011" (Ai et al., Powder Technol. 206, 269 (2011)): k_r = 2.25 μ_r² lever² k and a
+    dashpot c_r = 2 η_r sqrt(I_r k_r), I_r = I + m R² = 7/5 m R² the ball's rolling inertia about the
+    contact (the partner is fixed). "epsd2" (LIGGGHTS rolling_model_epsd2.h: kr = kt · reff²): k_r =
+    k_t lever² = 2/7 k lever² and no dashpot; with the ball's lever at μ_r 0.04 it is ~80× stiffer than
+    ai2011. Either is multiplied by params.roll_stiffness.
+    """
+    if params.roll_spring == "epsd2":
+        return 2.0 / 7.0 * k * params.roll_stiffness, 0.0
+    kr0 = 2.25 * params.mu_roll**2 * k * params.roll_stiffness
     cr0 = 2.0 * params.roll_damping * math.sqrt(1.4 * mass * R * R * kr0)
     return kr0, cr0
 

@@ -7,6 +7,7 @@ import numpy as np
 from incline import constants
 
 ROLL_LEVERS = ("ball", "reduced")
+ROLL_SPRINGS = ("ai2011", "epsd2")
 CONTACT_LAWS = ("linear", "hertz")
 
 
@@ -31,6 +32,9 @@ class Params:
     mu_roll: float = 0.0         # rolling resistance coefficient (EPSD): torque cap μ_r · lever · F_n; 0 = off
     roll_lever: str = "ball"     # lever arm: "ball" (R) or "reduced" (R r/(R + r), LIGGGHTS epsd2)
     roll_damping: float = 0.3    # damping ratio of the rolling spring below its cap (Ai et al. 2011)
+    roll_spring: str = "ai2011"  # rolling stiffness k_r: "ai2011" (2.25 μ_r² lever² k_n, with the dashpot above)
+                                 # or "epsd2" (LIGGGHTS: k_t lever², no dashpot); see contact.rolling_constants
+    roll_stiffness: float = 1.0  # a factor on the convention's k_r (as LIGGGHTS epsd3's coefficient)
 
     def __post_init__(self):
         def need(ok, field, what):
@@ -42,7 +46,7 @@ class Params:
             return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
         for field in ("e_n", "mu", "t_c", "g", "density", "v_stop", "t_rest", "t_max", "hertz_v_ref",
-                      "mu_roll", "roll_damping", "t_hold"):
+                      "mu_roll", "roll_damping", "t_hold", "roll_stiffness"):
             need(real(field), field, "must be a finite number")
         need(0.0 < self.e_n <= 1.0, "e_n", "restitution must lie in (0, 1]")
         need(self.mu >= 0.0, "mu", "friction coefficient must be >= 0")
@@ -57,6 +61,8 @@ class Params:
         need(0.0 <= self.mu_roll <= 1.0, "mu_roll", "rolling resistance coefficient must lie in [0, 1]")
         need(self.roll_lever in ROLL_LEVERS, "roll_lever", f"must be one of {', '.join(ROLL_LEVERS)}")
         need(0.0 <= self.roll_damping <= 1.0, "roll_damping", "damping ratio must lie in [0, 1]")
+        need(self.roll_spring in ROLL_SPRINGS, "roll_spring", f"must be one of {', '.join(ROLL_SPRINGS)}")
+        need(self.roll_stiffness > 0.0, "roll_stiffness", "must be > 0")
         if self.dt is not None:
             need(real("dt") and self.dt > 0.0, "dt", "must be a positive number or None")
             need(self.dt <= self.t_c / 50.0 * (1.0 + 1e-9), "dt",
