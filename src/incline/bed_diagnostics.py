@@ -26,6 +26,12 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
       the x ends, the radius of the largest circle centred there that touches no grain (distance to
       the nearest grain surface; non-positive values, circumcentres covered by a grain, are dropped);
       `empty_circle_count` on `circle_bin` is their histogram.
+    - `void_radius` on `void`: one radius per void, the largest of its empty circles. Adjacent Delaunay
+      triangles whose empty circles hold each other's centre (the larger one holds the smaller one's)
+      are one void: maximal-ball clustering (Silin & Patzek, Physica A 371, 336 (2006); Dong & Blunt,
+      PRE 80, 036307 (2009)), so a hole of radius a spanned by many triangles counts once, at about
+      a - r. A void belongs to the strip if its largest circle's centre does (y in [0, width), x at
+      least one mean diameter from the ends); `void_count` on `void_bin` is their histogram.
     - roughness along the slope: `transect_gap` on `gap`, the lengths of the uncovered stretches along
       `n_transects` lines of constant y, and `line_coverage`, the covered share of those lines (the
       1D coverage a ball rolling straight downhill meets).
@@ -63,11 +69,14 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
     neighbours, triangulation = _delaunay(points, width)
     psi6, orientation, mean_neighbours = _psi6(points, neighbours, width)
     circles = _empty_circles(points, r, tree, triangulation, length, width, diameter)
+    voids = _voids(r, tree, triangulation, length, width, diameter)
     gaps, coverage = _transects(x, np.mod(y, width), r, length, width, int(n_transects))
 
     c_edges = np.linspace(0.0, max(float(circles.max()) if circles.size else diameter, 1e-12),
                           int(n_bins) + 1)
     counts, _ = np.histogram(circles, bins=c_edges)
+    v_edges = np.linspace(0.0, max(float(voids.max()) if voids.size else diameter, 1e-12), int(n_bins) + 1)
+    void_counts, _ = np.histogram(voids, bins=v_edges)
     contacts = 2.0 * np.count_nonzero(overlap > -contact_gap * diameter) / n
     wall = float(np.max(np.maximum(r - x, x + r - length)))
     psi6_global = float(np.abs(np.mean(psi6 * np.exp(6j * np.deg2rad(orientation)))))
@@ -92,6 +101,9 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
                                     {"units": "m", "long_name": "largest empty circle at a Delaunay circumcentre"}),
             "empty_circle_count": ("circle_bin", counts.astype(np.int64),
                                    {"units": "1", "long_name": "histogram of empty_circle_radius"}),
+            "void_radius": ("void", voids, {"units": "m", "long_name": "largest empty circle of a void"}),
+            "void_count": ("void_bin", void_counts.astype(np.int64),
+                           {"units": "1", "long_name": "histogram of void_radius"}),
             "transect_gap": ("gap", gaps, {"units": "m", "long_name": "uncovered stretch along a line of constant y"}),
             "line_coverage": ((), coverage, {"units": "1", "long_name": "covered share of lines of constant y"}),
         },
@@ -100,6 +112,8 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
                       {"units": "m", "long_name": "centre distance (bin centre)"}),
             "circle_bin": ("circle_bin", 0.5 * (c_edges[1:] + c_edges[:-1]),
                            {"units": "m", "long_name": "empty circle radius (bin centre)"}),
+            "void_bin": ("void_bin", 0.5 * (v_edges[1:] + v_edges[:-1]),
+                         {"units": "m", "long_name": "void radius (bin centre)"}),
         },
         attrs=dict(
             n_grains=int(base.size),
@@ -124,6 +138,9 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
             transect_gap_mean=float(np.mean(gaps)) if gaps.size else 0.0,
             empty_circle_radius_mean=float(np.mean(circles)) if circles.size else 0.0,
             empty_circle_radius_max=float(np.max(circles)) if circles.size else 0.0,
+            n_voids=int(voids.size),
+            void_radius_mean=float(np.mean(voids)) if voids.size else 0.0,
+            void_radius_max=float(np.max(voids)) if voids.size else 0.0,
             g_r_interior=f"reference grains with x in [{r_range:.6g}, {length - r_range:.6g}] m",
             empty_circle_method="distance to the nearest grain surface at Delaunay circumcentres of the centres",
             units_of_attrs="lengths in m, fractions and orders dimensionless",
@@ -220,6 +237,52 @@ def _empty_circles(points, r, tree, triangulation, length, width, diameter):
     distance, index = distance.reshape(len(centre), k), index.reshape(len(centre), k)
     clearance = np.min(distance - r[index], axis=1)
     return clearance[clearance > 0]
+
+
+def _voids(r, tree, triangulation, length, width, diameter):
+    """The largest empty circle of each void (maximal-ball clusters of Delaunay triangles; see diagnose)."""
+    tri, extended = triangulation
+    s = tri.simplices
+    centre = _circumcentres(*(extended[s[:, k]] for k in range(3)))
+    node = (centre[:, 0] >= diameter) & (centre[:, 0] <= length - diameter)
+    clearance = np.full(s.shape[0], -np.inf)
+    if np.any(node):
+        k = min(8, r.size)
+        query = np.column_stack([centre[node, 0], np.mod(centre[node, 1], width)])
+        distance, index = tree.query(query, k=k)
+        distance, index = distance.reshape(len(query), k), index.reshape(len(query), k)
+        clearance[node] = np.min(distance - r[index], axis=1)
+    node &= clearance > 0
+    if not np.any(node):
+        return np.empty(0)
+    # Triangle pairs across each shared edge, both of them open, joined where the bigger circle holds
+    # the other centre.
+    a = np.repeat(np.arange(s.shape[0]), 3)
+    b = tri.neighbors.ravel()
+    pair = (b >= 0) & (a < b)
+    a, b = a[pair], b[pair]
+    pair = node[a] & node[b]
+    a, b = a[pair], b[pair]
+    joined = np.hypot(*(centre[a] - centre[b]).T) < np.maximum(clearance[a], clearance[b])
+    a, b = a[joined], b[joined]
+    label = _components(s.shape[0], a, b)
+    # Per void, its largest circle: sort by clearance and take the first of each label.
+    open_ = np.flatnonzero(node)
+    open_ = open_[np.lexsort((-clearance[open_], label[open_]))]
+    first = open_[np.concatenate([[True], label[open_][1:] != label[open_][:-1]])]
+    # A void across the periodic edge is seen twice (once through the copies): keep the one whose
+    # largest circle is centred in the strip.
+    first = first[(centre[first, 1] >= 0) & (centre[first, 1] < width)]
+    return np.sort(clearance[first])
+
+
+def _components(n, a, b):
+    """Connected-component labels of n nodes joined by the edges (a, b)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    graph = coo_matrix((np.ones(a.size), (a, b)), shape=(n, n))
+    return connected_components(graph, directed=False)[1]
 
 
 def _circumcentres(a, b, c):

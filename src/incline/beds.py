@@ -6,7 +6,9 @@ above the base) and attrs length, width (the strip: x in [0, length), periodic i
 width), fraction (the achieved in-plane area fraction), seed and top_height (the height of the
 grain tops, where the smooth launch sheet lies; 0 for an empty bed). generate may add a sparse
 second layer (grains with z > r resting on three base grains); then attrs second_layer_fraction
-holds its projected area share and fraction stays the base layer's.
+holds its projected area share and fraction stays the base layer's. generate may also cut holes in
+the base layer (a Boolean model of voids); then attrs holes_per_cm2, hole_radius, hole_radius_spread,
+n_holes and grains_removed_fraction describe them and fraction is the holed layer's.
 """
 
 import numpy as np
@@ -64,7 +66,8 @@ def _check_positive(name, value):
     return value
 
 
-def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, second_layer_fraction=0.0):
+def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, second_layer_fraction=0.0,
+             holes_per_cm2=0.0, hole_radius=0.0, hole_radius_spread=0.0):
     """A random, non-overlapping, non-crystalline monolayer of grains at the target area fraction.
 
     The strip is x in [0, length] (open: every grain lies inside it) by y in [0, width) (periodic).
@@ -79,6 +82,20 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, sec
     is that share of the strip, each resting on three base grains. The base layer is the one drawn
     without them, and attrs `fraction` stays the base layer's; attrs `second_layer_fraction` holds
     the achieved share. At 0 (the default) the bed is exactly the monolayer.
+
+    holes_per_cm2 > 0 cuts holes in the relaxed base layer, before any second layer is added: every
+    grain whose centre lies strictly inside one of a set of random disks is removed. The disks are a
+    Boolean (Poisson disk) model of voids (Chiu, Stoyan, Kendall & Mecke, Stochastic Geometry and its
+    Applications, 3rd ed., ch. 3): centres Poisson at holes_per_cm2 per cm² over x in
+    [-a_max, length + a_max) (so that the strip's ends are covered like its middle) by y in [0, width)
+    (periodic), radii `hole_radius` (m), or uniform in hole_radius ± hole_radius_spread. A point of
+    the strip is then covered with probability 1 - exp(-n π <a²>), and this is the expected share of
+    grains removed. It models the paper's "occasional big defect on the surface" that traps small
+    balls in regime B (Henrique et al., PRE 57, 4743, Conclusion). The holes have their own random
+    stream, so the packing is the one drawn without them; at 0 (the default) nothing is drawn and the
+    bed is bit for bit the one without holes. attrs record holes_per_cm2, hole_radius (m),
+    hole_radius_spread (m), n_holes (disks drawn over the extended window) and
+    grains_removed_fraction (removed share of the relaxed base layer's grains).
     """
     length = _check_positive("length", length)
     width = _check_positive("width", width)
@@ -106,6 +123,7 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, sec
     if not (0 <= second_layer_fraction <= _MAX_SECOND_LAYER):
         raise ValueError(f"generate: second_layer_fraction = {second_layer_fraction!r} is outside"
                          f" [0, {_MAX_SECOND_LAYER}] (a sparse second layer)")
+    holes = _check_holes(holes_per_cm2, hole_radius, hole_radius_spread, width)
 
     rng = np.random.default_rng(int(seed))
     r = _radii(rng, length * width * fraction, r_min, r_max)
@@ -132,7 +150,17 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, sec
                            " jam near 0.84 (0.83 relaxes; 0.84 often does not): lower the fraction")
     x, y = xs * scale, np.mod(ys * scale, width)
     order = np.argsort(x, kind="stable")
-    mono = make_bed(x[order], y[order], r[order], z=z[order], length=length, width=width, seed=int(seed))
+    hole_attrs = {}
+    if holes is not None:
+        centres, radii = _draw_holes(int(seed), length, width, *holes)
+        keep = np.empty(x.size, bool)
+        keep[order] = ~_in_holes(x[order], y[order], centres, radii, width)
+        hole_attrs = dict(holes_per_cm2=holes[0], hole_radius=holes[1], hole_radius_spread=holes[2],
+                          n_holes=int(radii.size), grains_removed_fraction=float(1 - np.mean(keep)))
+        x, y, z, r = x[keep], y[keep], z[keep], r[keep]
+        order = np.argsort(x, kind="stable")
+    mono = make_bed(x[order], y[order], r[order], z=z[order], length=length, width=width,
+                    seed=int(seed)).assign_attrs(**hole_attrs)
     if second_layer_fraction == 0:
         return mono
 
@@ -142,8 +170,54 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, sec
     x, y, z, r = (np.concatenate([a, b]) for a, b in zip((x, y, z, r), top, strict=True))
     order = np.argsort(x, kind="stable")
     bed = make_bed(x[order], y[order], r[order], z=z[order], length=length, width=width, seed=int(seed))
-    return bed.assign_attrs(fraction=mono.attrs["fraction"],
+    return bed.assign_attrs(fraction=mono.attrs["fraction"], **hole_attrs,
                             second_layer_fraction=float(np.sum(np.pi * top[3]**2) / (length * width)))
+
+
+def _check_holes(holes_per_cm2, hole_radius, hole_radius_spread, width):
+    """(density per cm², radius m, spread m) of the holes, or None when there are none."""
+    density = float(holes_per_cm2)
+    if not (np.isfinite(density) and density >= 0):
+        raise ValueError(f"generate: holes_per_cm2 = {holes_per_cm2!r} must be a non-negative finite number")
+    if density == 0:
+        return None
+    radius = float(hole_radius)
+    if not (np.isfinite(radius) and radius > 0):
+        raise ValueError(f"generate: hole_radius = {hole_radius!r} must be a positive finite number (m)"
+                         f" when holes_per_cm2 = {density!r} > 0")
+    spread = float(hole_radius_spread)
+    if not (np.isfinite(spread) and 0 <= spread < radius):
+        raise ValueError(f"generate: hole_radius_spread = {hole_radius_spread!r} m is outside"
+                         f" [0, hole_radius = {radius!r}) (a hole's radius stays positive)")
+    if 2 * (radius + spread) >= width:
+        raise ValueError(f"generate: hole_radius + hole_radius_spread = {radius + spread!r} m is not below"
+                         f" width / 2 = {width / 2!r} m (a hole must not wrap onto itself across y)")
+    return density, radius, spread
+
+
+def _draw_holes(seed, length, width, per_cm2, radius, spread):
+    """Centres (k, 2) and radii (k,) of a Boolean model's disks over [-a_max, length + a_max) x [0, width)."""
+    # Their own stream (spawn key 3; 2 is the second layer's), so the packing is the same without them.
+    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(3,)))
+    reach = radius + spread
+    area = (length + 2 * reach) * width
+    k = int(rng.poisson(per_cm2 * 1e4 * area))
+    centres = np.column_stack([rng.uniform(-reach, length + reach, k), rng.uniform(0.0, width, k)])
+    radii = rng.uniform(radius - spread, radius + spread, k) if spread > 0 else np.full(k, radius)
+    return centres, radii
+
+
+def _in_holes(x, y, centres, radii, width):
+    """Whether each point (x sorted ascending) lies strictly inside a disk, nearest image in y."""
+    inside = np.zeros(x.size, bool)
+    start = np.searchsorted(x, centres[:, 0] - radii, side="left")
+    stop = np.searchsorted(x, centres[:, 0] + radii, side="right")
+    for (cx, cy), a, i, j in zip(centres, radii, start, stop, strict=True):
+        dx = x[i:j] - cx
+        dy = y[i:j] - cy
+        dy -= width * np.round(dy / width)
+        inside[i:j] |= dx**2 + dy**2 < a**2
+    return inside
 
 
 def _second_layer(rng, x, y, z, r, length, width, r_min, r_max, share):

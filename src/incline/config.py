@@ -81,12 +81,29 @@ def _check_beds(config):
         if jitter > bed["r_min_mm"]:
             raise ConfigError(f"{key}.height_jitter_mm = {jitter} exceeds r_min_mm = {bed['r_min_mm']}"
                               " (a grain sinks by up to the jitter; its centre must stay at or above the base)")
+        _check_holes(bed, key)
         # Each grain covers at most pi r_max^2 and the radii cover fraction × area exactly (beds._radii),
         # so this many grains at least are drawn (a monodisperse bed rounds: 2.5 rounds up to 3).
         floor = bed["fraction"] * bed["length_cm"] * bed["width_cm"] * 100 / (math.pi * bed["r_max_mm"] ** 2)
         if floor < _MIN_GRAINS:
             raise ConfigError(f"{key}: fraction x length_cm x width_cm holds only {floor:.3g} grains of r_max_mm"
                               f" (need at least {_MIN_GRAINS}: raise fraction, length_cm or width_cm)")
+
+
+def _check_holes(bed, key):
+    """beds.generate's limits on the holes: a radius when there are holes, radii that stay positive and
+    below half the width (a hole must not wrap onto itself across the periodic y)."""
+    if not bed.get("holes_per_cm2", 0.0):
+        return
+    if "hole_radius_mm" not in bed:
+        raise ConfigError(f"{key}.hole_radius_mm is needed when holes_per_cm2 = {bed['holes_per_cm2']} > 0")
+    radius, spread = bed["hole_radius_mm"], bed.get("hole_radius_spread_mm", 0.0)
+    if spread >= radius:
+        raise ConfigError(f"{key}.hole_radius_spread_mm = {spread} is not below hole_radius_mm = {radius}"
+                          " (a hole's radius must stay positive)")
+    if 2 * (radius + spread) / 10 >= bed["width_cm"]:
+        raise ConfigError(f"{key}.hole_radius_mm + hole_radius_spread_mm = {radius + spread:g} mm is not below"
+                          f" half of width_cm = {bed['width_cm']} (a hole must not wrap onto itself across y)")
 
 
 def _check_references(config):
@@ -245,8 +262,17 @@ def batch_size(config, engine):
 
 def bed_geometry(config, name):
     """A bed's generator settings: its config slice without its contact properties, so that a contact
-    edit reruns the simulations on the bed but not the bed itself."""
-    return {key: value for key, value in config["beds"][name].items() if key != "contact"}
+    edit reruns the simulations on the bed but not the bed itself. Without holes (holes_per_cm2 absent
+    or 0) the hole keys are left out too, so a bed without holes keeps the settings, and the file, it
+    had before holes existed; so is a zero hole_radius_spread_mm (spelled out or left out: one bed)."""
+    bed = config["beds"][name]
+    skip = {"contact"} | (set() if bed.get("holes_per_cm2", 0.0) else set(_HOLE_KEYS))
+    if not bed.get("hole_radius_spread_mm", 0.0):
+        skip.add("hole_radius_spread_mm")
+    return {key: value for key, value in bed.items() if key not in skip}
+
+
+_HOLE_KEYS = ("holes_per_cm2", "hole_radius_mm", "hole_radius_spread_mm")
 
 
 def engine_settings(config, engine, bed=None):

@@ -41,6 +41,11 @@ properties:
         height_jitter_mm: {type: number, minimum: 0, default: 0.0, description: "grains sink by U(0, this)"}
         second_layer_fraction: {type: number, minimum: 0, maximum: 0.3, default: 0.0,
                                 description: "projected area share of grains resting in pockets of the base layer"}
+        holes_per_cm2: {type: number, minimum: 0, default: 0.0,
+                        description: "Poisson density of holes: base grains with centres inside one are removed (0: none)"}
+        hole_radius_mm: {type: number, exclusiveMinimum: 0, description: "the holes' radius (needed when holes_per_cm2 > 0)"}
+        hole_radius_spread_mm: {type: number, minimum: 0, default: 0.0,
+                                description: "hole radii uniform in hole_radius_mm ± this"}
         seed: {type: integer, minimum: 0}
         contact:
           type: object

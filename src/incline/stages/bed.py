@@ -14,3 +14,6 @@ def run(inputs, outputs, params, log):
     bed.attrs.update(provenance.attrs(settings, name=params["name"]))
     beds.save(bed, outputs["bed"])
     log.info("bed %s: %d grains, fraction %.4f", params["name"], bed.sizes["grain"], bed.attrs["fraction"])
+    if "n_holes" in bed.attrs:
+        log.info("bed %s: %d holes of radius %.3g mm cut %.2f%% of the base grains", params["name"],
+                 bed.attrs["n_holes"], 1e3 * bed.attrs["hole_radius"], 100 * bed.attrs["grains_removed_fraction"])
