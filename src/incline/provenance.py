@@ -1,9 +1,11 @@
 """Provenance attributes shared by every stage's output.
 
-Public: config_hash, git_commit, attrs.
+Public: config_hash, git_commit, cpu_model, attrs.
 """
+import functools
 import hashlib
 import json
+import platform
 import subprocess
 from importlib import metadata
 from pathlib import Path
@@ -26,9 +28,26 @@ def git_commit():
         return "unknown"
 
 
+@functools.cache
+def cpu_model():
+    """The CPU's model name as the kernel reports it (/proc/cpuinfo), else what platform knows."""
+    try:
+        with open("/proc/cpuinfo") as info:
+            for line in info:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine() or "unknown"
+
+
 def attrs(config_slice, **extra):
-    """The provenance attrs of an output file: config hash, git commit, versions, CF convention."""
-    result = {"Conventions": "CF-1.11", "config_hash": config_hash(config_slice), "git_commit": git_commit()}
+    """The provenance attrs of an output file: config hash, git commit, CPU model, versions, CF convention.
+
+    The data do not depend on the CPU (tests/physics/test_portable_bytes.py); the model is recorded so
+    that a difference between two files can be traced to its machine all the same."""
+    result = {"Conventions": "CF-1.11", "config_hash": config_hash(config_slice), "git_commit": git_commit(),
+              "cpu_model": cpu_model()}
     for package in PACKAGES:
         try:
             result[f"version_{package}"] = metadata.version(package)

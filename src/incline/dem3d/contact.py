@@ -20,28 +20,81 @@ import math
 from numba import njit
 
 
+# The Hertz constants enter every hertz trajectory, and a chaotic trajectory turns a last-bit difference
+# into micrometres: they are integrated with +, -, *, / and sqrt only (IEEE-exact, in a fixed order, no
+# BLAS, no numpy SIMD dispatch, no libm), so every x86-64 CPU gets the same bits. solve_ivp did not:
+# its steps go through OpenBLAS, whose kernel is chosen per CPU (SkylakeX and Haswell differ).
+_HERTZ_STEP = 2.0**-16     # RK4 step in the impact's time unit; e and duration within 1e-7 (tests)
+_HERTZ_SPAN = 50.0         # an impact not over by then is overdamped
+
+
+@njit(cache=True)
+def _hertz_accel(u, v, alpha):
+    if u <= 0.0:
+        return 0.0
+    q = math.sqrt(u)
+    return -(u * q) - alpha * math.sqrt(q) * v
+
+
+@njit(cache=True)
+def _hertz_end(u, v, alpha, clip):
+    """The quantity whose sign change ends the contact: the overlap, or (clipped) the force."""
+    if not clip:
+        return u
+    return -_hertz_accel(u, v, alpha) if u > 0.0 else -1.0
+
+
+@njit(cache=True)
+def _hertz_impact_rk4(alpha, clip, h, span):
+    """u'' = -u^{3/2} - α u^{1/4} u', u(0) = 0, u'(0) = 1 by classical RK4 with step h; the end (u = 0,
+    or the force = 0 when clipped) is located on the step's cubic Hermite interpolant by bisection.
+    Returns (e, duration); (0, inf) if the contact has not ended by span."""
+    u = 0.0
+    v = 1.0
+    s = 0.0
+    while s < span:
+        k1v = _hertz_accel(u, v, alpha)
+        k2u = v + 0.5 * h * k1v
+        k2v = _hertz_accel(u + 0.5 * h * v, k2u, alpha)
+        k3u = v + 0.5 * h * k2v
+        k3v = _hertz_accel(u + 0.5 * h * k2u, k3u, alpha)
+        k4u = v + h * k3v
+        k4v = _hertz_accel(u + h * k3u, k4u, alpha)
+        un = u + h / 6.0 * (v + 2.0 * k2u + 2.0 * k3u + k4u)
+        vn = v + h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
+        if s > 0.0 and _hertz_end(un, vn, alpha, clip) <= 0.0:
+            lo = 0.0
+            hi = 1.0
+            vt = vn
+            for _ in range(64):
+                t = 0.5 * (lo + hi)
+                t2 = t * t
+                t3 = t2 * t
+                ut = (2.0 * t3 - 3.0 * t2 + 1.0) * u + (t3 - 2.0 * t2 + t) * h * v \
+                    + (3.0 * t2 - 2.0 * t3) * un + (t3 - t2) * h * vn
+                vt = (6.0 * t2 - 6.0 * t) / h * (u - un) + (3.0 * t2 - 4.0 * t + 1.0) * v \
+                    + (3.0 * t2 - 2.0 * t) * vn
+                if _hertz_end(ut, vt, alpha, clip) > 0.0:
+                    lo = t
+                else:
+                    hi = t
+            return -vt, s + hi * h
+        u = un
+        v = vn
+        s += h
+    return 0.0, math.inf
+
+
 def _hertz_impact(alpha, clip):
     """Dimensionless Hertz impact u'' = -u^{3/2} - α u^{1/4} u', u(0)=0, u'(0)=1: (e, duration)."""
-    from scipy.integrate import solve_ivp
-
-    def rhs(s, y):
-        u = max(y[0], 0.0)
-        return [y[1], -u**1.5 - alpha * u**0.25 * y[1]]
-
-    def ends(s, y):
-        u = max(y[0], 0.0)
-        return u**1.5 + alpha * u**0.25 * y[1] if clip else y[0]
-    ends.terminal = True
-    ends.direction = -1
-    sol = solve_ivp(rhs, (1e-9, 50.0), [1e-9, 1.0], events=ends, rtol=1e-11, atol=1e-13, max_step=0.01)
-    if sol.t_events[0].size == 0:
-        return 0.0, math.inf     # overdamped: the ball never comes back out
-    return -sol.y_events[0][0][1], sol.t_events[0][0]
+    e, duration = _hertz_impact_rk4(float(alpha), bool(clip), _HERTZ_STEP, _HERTZ_SPAN)
+    return float(e), float(duration)
 
 
 @functools.lru_cache(maxsize=64)
 def _hertz_alpha(e_n, clip):
     """The Hertz dashpot coefficient α that gives restitution e_n, and the impact's duration."""
+    # brentq is scalar C arithmetic: no dispatch by CPU
     from scipy.optimize import brentq
     if e_n >= 1.0:
         return 0.0, _hertz_impact(0.0, clip)[1]

@@ -3,6 +3,11 @@
 Written by the engine as it stood before rolling resistance (commit 6b10fd5), so that the test shows
 that mu_roll = 0 and every later change to the kernel leave today's physics exactly as it was:
     PYTHONPATH=<checkout of 6b10fd5>/src python tests/data/dem3d/make_reference.py
+The sand_3mm_hertz case was rewritten once since, by `python tests/data/dem3d/make_reference.py` on the
+commit that integrates the Hertz constants with IEEE-exact arithmetic instead of solve_ivp (the dashpot
+coefficient moved by ~1e-7 of itself, which this chaotic run turns into micrometres); the other cases'
+arrays were left exactly as 6b10fd5 wrote them. tests/physics/test_portable_bytes.py requires the same
+arrays with the CPU's dispatch narrowed.
 """
 from pathlib import Path
 
