@@ -19,7 +19,6 @@ import math
 
 from numba import njit
 
-
 # The Hertz constants enter every hertz trajectory, and a chaotic trajectory turns a last-bit difference
 # into micrometres: they are integrated with +, -, *, / and sqrt only (IEEE-exact, in a fixed order, no
 # BLAS, no numpy SIMD dispatch, no libm), so every x86-64 CPU gets the same bits. solve_ivp did not:
