@@ -24,16 +24,21 @@ def stage(body):
     named lists) and its log file as a path (or a one-element list of it). body receives plain dicts
     (files as str or lists of str) and a logger; everything the library logs during the job, and any
     warning, goes to the log file, which is overwritten. A failure is logged with its traceback, then
-    raised.
+    raised; except a damaged input (DamagedInput), a person's fault to mend, which is logged as its one
+    line and ends the job's process with that line alone on stderr and exit status 1 (SystemExit: a
+    stage's run is its job's whole script, and Python prints no traceback for it).
     """
     @functools.wraps(body)
     def run(inputs, outputs, params, log):
         inputs, outputs, params = _files(inputs), _files(outputs), dict(params.items())
-        with _job_log(_log_path(log), body.__module__) as logger:
-            logger.info("params %r", params)
-            result = body(inputs, outputs, params, logger)
-            logger.info("wrote %s", ", ".join(_flat(outputs.values())))
-            return result
+        try:
+            with _job_log(_log_path(log), body.__module__) as logger:
+                logger.info("params %r", params)
+                result = body(inputs, outputs, params, logger)
+                logger.info("wrote %s", ", ".join(_flat(outputs.values())))
+                return result
+        except DamagedInput as error:
+            raise SystemExit(str(error)) from None
     return run
 
 
@@ -78,8 +83,8 @@ def _job_log(path, name):
         log.info("done in %.2f s", time.monotonic() - start)
     except DamagedInput as error:
         # a person's fault to mend, stated in one line: the traceback would only bury it
-        kind = f"{type(error).__module__}.{type(error).__qualname__}"
-        log.error("failed after %.2f s\n%s: %s", time.monotonic() - start, kind, error)
+        log.info("failed after %.2f s on a damaged input", time.monotonic() - start)
+        log.error("%s", error)
         raise
     except BaseException:
         log.exception("failed after %.2f s", time.monotonic() - start)
