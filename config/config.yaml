@@ -15,6 +15,10 @@ beds:
     fraction: 0.80
     height_jitter_mm: 0.0
     seed: 1
+    # Holes (off by default): base grains whose centres lie in random disks, Poisson centres at this density,
+    # are removed; 2 per cm2 of radius 0.8 mm takes ~4% of the grains (1 - exp(-n pi a^2)).
+    # holes_per_cm2: 2
+    # hole_radius_mm: 0.8
     contact:
       roll_lever: ball
       mu_roll: 0.04
