@@ -209,3 +209,79 @@ calibration:
       Xi_cm: [4.5, 16.5]
       n_balls: 24
       min_trapped_fraction: 0.9
+
+# The sensitivity map: `snakemake --cores 2 sensitivity` (a separate target, not part of the default run)
+# steps each parameter below up and down around this config's point and measures every scorecard row the
+# reduced conditions under `metrics` can measure, with common random numbers (the same balls at every
+# point); results/sensitivity/ (jacobian.nc, heatmap.png, summary.md). docs/sensitivity.md reads it.
+sensitivity:
+  bed: sand
+  seed: 19980503         # the balls' draws, keyed on the condition only: the same at every point
+  n_boot: 50             # alpha replicates per condition (theta_T's CI in the point files)
+  n_resample: 200        # paired bootstrap over balls, jointly across each parameter's arms and the default
+  parameters:            # relative: x0 (1 +- step); absolute: x0 +- step; log: x0 * step^+-1
+    e_n: {paths: [beds.sand.contact.e_n], kind: relative, step: 0.2}
+    mu: {paths: [beds.sand.contact.mu], kind: relative, step: 0.2, default: engines.dem3d.mu}
+    mu_roll: {paths: [beds.sand.contact.mu_roll], kind: relative, step: 0.125}
+    roll_stiffness: {paths: [beds.sand.contact.roll_stiffness], kind: log, step: 3, default: 1.0}
+    t_c_s: {paths: [beds.sand.contact.t_c_s], kind: log, step: 2, default: engines.dem3d.t_c_s}
+    height_jitter: {paths: [beds.sand.height_jitter_mm], kind: absolute, step: 0.05, bounds: [0, null]}
+    radius_spread:       # r_min down and r_max up about their mean 0.225 mm
+      paths: [beds.sand.r_min_mm, beds.sand.r_max_mm]
+      signs: [-1, 1]
+      kind: absolute
+      step: 0.02
+    holes:               # default off: one-sided, 0 -> 2 holes per cm2 of radius 0.8 mm (research/small-balls.md)
+      paths: [beds.sand.holes_per_cm2]
+      kind: absolute
+      step: 2
+      default: 0.0
+      bounds: [0, null]
+      set: {beds.sand.hole_radius_mm: 0.8}
+  metrics:               # scorecard row id -> its reduced measurement (shared conditions run once, largest count)
+    table1.K.D2: {kind: K, D_mm: 2, theta_deg: 2, Xi_cm: [4.5, 16.5], n_balls: 64}
+    table1.K.D3: {kind: K, D_mm: 3, theta_deg: 2, Xi_cm: [4.5, 16.5], n_balls: 64}
+    table1.K.D4.7: {kind: K, D_mm: 4.7, theta_deg: 2, Xi_cm: [4.5, 16.5], n_balls: 64}
+    table1.K.D6.3: {kind: K, D_mm: 6.3, theta_deg: 2, Xi_cm: [4.5, 16.5], n_balls: 64}
+    table1.K.D7.1: {kind: K, D_mm: 7.1, theta_deg: 2, Xi_cm: [4.5, 16.5], n_balls: 64}
+    table1.K.D10.3: {kind: K, D_mm: 10.3, theta_deg: 2, Xi_cm: [4.5, 16.5], n_balls: 64}
+    table1.V_l.D2: {kind: V_l, D_mm: 2, theta_deg: 2, Xi_cm: [0.5, 1, 2, 4.5, 10.5, 16.5], n_balls: 64}
+    table1.V_l.D3: {kind: V_l, D_mm: 3, theta_deg: 2, Xi_cm: [0.5, 1, 2, 4.5, 10.5, 16.5], n_balls: 64}
+    table1.V_l.D4.7: {kind: V_l, D_mm: 4.7, theta_deg: 2, Xi_cm: [0.5, 1, 2, 4.5, 10.5, 16.5], n_balls: 64}
+    energy.travel_before_trapping: {kind: travel, D_mm: 6.3, theta_deg: 2, Xi_cm: [0.5, 4.5, 10.5, 16.5, 18.5],
+                                    n_balls: 64}
+    fig02.theta_T.D2: {kind: theta_T, D_mm: 2, theta_deg: [3, 3.5, 4, 4.5, 5, 5.5, 6, 7], Xi_cm: 0.2, n_balls: 48}
+    fig01.alpha.theta3.5: {kind: alpha, D_mm: 2, theta_deg: 3.5, Xi_cm: 0.2, n_balls: 128}
+    fig01.alpha.theta5: {kind: alpha, D_mm: 2, theta_deg: 5, Xi_cm: 0.2, n_balls: 128}
+    fig01.peak.theta3.5: {kind: peak, D_mm: 2, theta_deg: 3.5, Xi_cm: 0.2, n_balls: 128}
+    fig04.theta_AB.D3: {kind: theta_AB, D_mm: 3, theta_deg: [3, 3.5, 4, 4.5, 5, 5.5, 6], Xi_cm: 0.3, n_balls: 48}
+    fig05.theta_T.Xi0.3: {kind: theta_T, D_mm: 3, theta_deg: [3, 3.5, 4, 4.5, 5, 5.5, 6], Xi_cm: 0.3, n_balls: 48}
+    fig04.theta_AB.D10.3: {kind: theta_AB, D_mm: 10.3, theta_deg: [2, 2.25, 2.5, 2.75, 3], Xi_cm: 4.5, n_balls: 48}
+    fig04.trapped.D10.3.theta2: {kind: trapped_fraction, expect: trapped, D_mm: 10.3, theta_deg: 2, Xi_cm: 4.5,
+                                 n_balls: 48}
+    fig04.moving.D10.3.theta2.75: {kind: trapped_fraction, expect: moving, D_mm: 10.3, theta_deg: 2.75, Xi_cm: 4.5,
+                                   n_balls: 48}
+  not_covered:           # scorecard rows the conditions above cannot measure, and why
+    traces.*: "the md bed's traces (rolling onset, its independence of V_i, long jumps): the parameters step the sand bed"
+    fig09.linear_at_high_energy: "the md bed (Fig. 9): the parameters step the sand bed"
+    fig03.same_form: "the 2D stochastic model (bds2d), not dem3d"
+    table1.V_min: "needs the full Fig. 8 run-up set at 10.3 mm (the free fit's V_min rests on the curved part)"
+    energy.threshold.D6.theta2: "V_min of 6.3 mm from the full Fig. 8 set; not in the reduced one"
+    energy.threshold.D6.theta2.85: "a 2.85 deg campaign the reduced set does not run"
+    table1.V_l.D6.3: "V_l needs six run-ups per D; the reduced set spends them on the failing 2-4.7 mm rows"
+    table1.V_l.D7.1: "as table1.V_l.D6.3"
+    table1.V_l.D10.3: "as table1.V_l.D6.3"
+    table1.example.until: "V_l(10.3 mm): as table1.V_l.D6.3"
+    table1.example.deceleration: "the same K as table1.K.D10.3 (in cm/s2): read that row"
+    table1.a: "the paper's a is inconsistent (n/a in the scorecard)"
+    fig07.linear_from.D4.7: "the linear range's start needs Fig. 7's nine run-ups"
+    fig07.linear_from.D10.3: "as fig07.linear_from.D4.7"
+    fig06.narrow: "Fig. 6's four run-ups at 10.3 mm are not in the reduced set"
+    fig06.shifting: "as fig06.narrow"
+    fig05.theta_T.Xi20: "Fig. 5's fast launch (X_i 20 cm) is not in the reduced set; nor its V_i rows"
+    fig05.theta_T_independent_of_Vi: "as fig05.theta_T.Xi20"
+    fig04.L_star_exponent: "the divergence fit needs Fig. 4's angles below theta_T at 100 balls"
+    fig02.linear_below: "the branch split needs Fig. 2's eleven angles from 1.5 deg"
+    fig02.exponential_above: "as fig02.linear_below"
+    fig01.exponential_tail: "the LR test against a Weibull needs Fig. 1's 200 balls"
+    fig01.peak.theta5: "at 5 deg most 2 mm balls escape: too few trapped for a peak at 64 balls"

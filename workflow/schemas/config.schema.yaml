@@ -261,3 +261,78 @@ properties:
               n_balls: {type: integer, minimum: 1}
               min_trapped_fraction: {type: number, minimum: 0, maximum: 1, default: 0.9,
                                      description: "a run-up with fewer balls trapped is left out of K"}
+
+  sensitivity:
+    type: object
+    additionalProperties: false
+    description: >
+      The sensitivity map (`snakemake sensitivity`, not part of the default run): each parameter stepped
+      up and down around the default point, every row measured with the calibration's machinery and
+      common random numbers (docs/sensitivity.md).
+    required: [bed, seed, parameters, metrics]
+    properties:
+      bed: {type: string, description: "the bed every condition runs on; the parameters edit it or dem3d"}
+      seed: {type: integer, minimum: 0, description: "the balls' draws, the same at every point (CRN)"}
+      n_boot: {type: integer, minimum: 0, default: 50, description: "bootstrap replicates of alpha per condition (theta_T's CI in the point files)"}
+      n_resample: {type: integer, minimum: 0, default: 200,
+                   description: "paired bootstrap replicates over balls for the CIs of the changes"}
+      parameters:
+        type: object
+        minProperties: 1
+        propertyNames: {$ref: "#/$defs/name"}
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [paths, kind, step]
+          properties:
+            paths:
+              type: array
+              minItems: 1
+              uniqueItems: true
+              items: {type: string, pattern: "^[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)+$"}
+              description: "dotted config paths stepped together"
+            signs:
+              type: array
+              items: {enum: [-1, 1]}
+              description: "per path: +1 moves with the step, -1 against it (default all +1)"
+            kind:
+              enum: [relative, absolute, log]
+              description: "absolute x0 +- step; relative x0 (1 +- step); log x0 * step^+-1 (step a factor > 1)"
+            step: {$ref: "#/$defs/positive"}
+            default:
+              type: [number, string]
+              description: "the value at the default point where the config does not set the path (a number or a dotted path)"
+            bounds:
+              type: array
+              minItems: 2
+              maxItems: 2
+              items: {type: [number, "null"]}
+              description: "[low, high]: a step outside is dropped, the parameter is then one-sided"
+            set:
+              type: object
+              propertyNames: {pattern: "^[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z_][A-Za-z0-9_]*)+$"}
+              additionalProperties: {type: [number, string, boolean]}
+              description: "paths set to a fixed value at both steps (e.g. a hole radius with the hole density)"
+      metrics:
+        type: object
+        minProperties: 1
+        description: "scorecard row id -> how the reduced campaign set measures it"
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [kind, D_mm, theta_deg, Xi_cm, n_balls]
+          properties:
+            kind: {enum: [K, V_l, theta_T, theta_AB, alpha, peak, travel, trapped_fraction]}
+            D_mm: {$ref: "#/$defs/positive"}
+            theta_deg:
+              oneOf: [{type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}, {$ref: "#/$defs/angle_list"}]
+            Xi_cm:
+              oneOf: [{$ref: "#/$defs/positive"}, {$ref: "#/$defs/positive_list"}]
+            n_balls: {type: integer, minimum: 1}
+            level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.5}
+            min_trapped_fraction: {type: number, minimum: 0, maximum: 1, default: 0.9}
+            expect: {enum: [trapped, moving], description: "trapped_fraction rows: which side passes"}
+      not_covered:
+        type: object
+        additionalProperties: {type: string}
+        description: "scorecard row id -> why the reduced set cannot measure it (listed in summary.md)"

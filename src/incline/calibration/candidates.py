@@ -1,11 +1,13 @@
 """The calibration's candidate points, and how each one edits the config.
 
-Public: Candidate, candidates, apply, get_path, parameter_paths, bed_id, bed_settings, check.
+Public: Candidate, candidates, apply, get_path, parameter_paths, bed_id, bed_settings, check_candidate, check.
 A dotted path names one config value (`beds.sand.contact.mu_roll`, `engines.dem3d.e_n`). A search of
 `calibration.searches` is a factorial grid: every combination of its roughness variants (named
 overrides of the calibration bed's geometry) and of its paths' value lists is a candidate. A
 candidate's config is the pipeline's config with the roughness variant merged into the bed, then
 each path set. Only the calibration bed and the dem3d engine may be edited: nothing else is simulated.
+A candidate names the config section it belongs to (`stage`): the sensitivity stage's points are
+candidates of its own section, with no roughness variant, run through the same functions.
 """
 import copy
 import itertools
@@ -25,6 +27,7 @@ class Candidate:
     search: str          # the entry of calibration.searches it comes from
     roughness: str       # a key of calibration.roughness, or "" for the bed as configured
     overrides: tuple     # ((dotted path, value), ...) in the search's order
+    stage: str = "calibration"   # the config section (bed, seed) it belongs to: calibration or sensitivity
 
 
 def _text(value):
@@ -87,7 +90,7 @@ def apply(config, candidate):
     Mappings missing along a path (e.g. a bed without `contact:`) are created; a typo therefore makes
     a key the schema rejects, which check() reports before any job runs.
     """
-    cal = config["calibration"]
+    cal = config[candidate.stage]
     out = copy.deepcopy(config)
     if candidate.roughness:
         out["beds"][cal["bed"]].update(copy.deepcopy(cal["roughness"][candidate.roughness]))
@@ -108,13 +111,13 @@ def parameter_paths(config):
 def bed_id(config, candidate):
     """Name of the bed file a candidate runs on: its roughness label and a hash of the geometry, so that
     candidates with the same grains share one bed however their parameters are named."""
-    label = candidate.roughness or config["calibration"]["bed"]
+    label = candidate.roughness or config[candidate.stage]["bed"]
     return f"{label}_{config_hash(bed_settings(config, candidate))[:10]}"
 
 
 def bed_settings(config, candidate):
     """The bed generator's settings (config units) for the candidate's grains."""
-    return grid.bed_geometry(apply(config, candidate), config["calibration"]["bed"])
+    return grid.bed_geometry(apply(config, candidate), config[candidate.stage]["bed"])
 
 
 def _check_paths(cal, where, paths):
@@ -148,6 +151,22 @@ def _validation_message(error):
     return str(error)
 
 
+def check_candidate(config, candidate, where, label, validate=None):
+    """The candidate's config, or ConfigError where it is bad: where names the section entry its paths
+    come from, label the point; the message names the key (via the schema's json path)."""
+    try:
+        edited = apply(config, candidate)
+    except KeyError as error:
+        raise grid.ConfigError(f"{where}: {error.args[0]!r} is a value, not a mapping a path can go through") from None
+    try:
+        grid.check(edited)
+        if validate is not None:
+            validate(edited)
+    except Exception as error:  # the validator is the caller's: any failure is a bad candidate
+        raise grid.ConfigError(f"{label}: {_validation_message(error)}") from None
+    return edited
+
+
 def check(config, validate=None):
     """Raise ConfigError, naming the key, for a calibration section no candidate can run with.
 
@@ -178,16 +197,6 @@ def check(config, validate=None):
             raise grid.ConfigError(f"calibration.searches.{candidate.search}: point {candidate.name!r} is also "
                                    f"a point of calibration.searches.{seen[candidate.name]}")
         seen[candidate.name] = candidate.search
-        try:
-            edited = apply(config, candidate)
-        except KeyError as error:
-            raise grid.ConfigError(f"calibration.searches.{candidate.search}.grid: {error.args[0]!r} is a value, "
-                                   "not a mapping a path can go through") from None
-        try:
-            grid.check(edited)
-            if validate is not None:
-                validate(edited)
-        except Exception as error:  # the validator is the caller's: any failure is a bad candidate
-            raise grid.ConfigError(f"calibration point {candidate.name} (calibration.searches."
-                                   f"{candidate.search}): {_validation_message(error)}") from None
+        check_candidate(config, candidate, f"calibration.searches.{candidate.search}.grid",
+                        f"calibration point {candidate.name} (calibration.searches.{candidate.search})", validate)
     return config

@@ -1,12 +1,15 @@
 """The calibration's three metrics, from per-condition statistics, and the loss over them.
 
-Public: Metric, theta_T, theta_AB, K, term, loss, rank.
+Public: Metric, KINDS, UNITS, theta_T, theta_AB, K, V_l, travel, single, term, loss, rank.
 - θ_T: the transition angle of the pipeline's own fit (fit.transition_angle on censored-MLE α(θ)),
   the zero of α = b − a′ sin θ, so the calibration and the scorecard measure it the same way.
 - θ_AB: the angle where the fraction of balls trapped within the strip falls through a level (0.5),
   linearly interpolated between the two angles that bracket the first such crossing.
 - K: the paper's constant deceleration, 1/(2 × slope) of the mean stopping distance L̃ against V_i²;
   with two run-ups that is (V₂² − V₁²) / 2(L̃₂ − L̃₁), the paper's extraction from the linear part.
+The sensitivity stage measures more of the scorecard's quantities the same way (KINDS): V_l (the
+phenomenological fit of one D's L̃(V_i), free, per D), travel (the median L̃ over run-ups), and a
+condition's α, peak position L_peak/D or trapped fraction as they are.
 Units SI, angles in degrees. A metric that cannot be measured is NaN with a reason, never an exception.
 """
 import math
@@ -15,10 +18,13 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from incline.fit import transition_angle
+from incline.fit import phenomenological, transition_angle
 
 ANGLES = ("theta_T", "theta_AB")   # metrics scored on a linear scale, σ in degrees
 LOGARITHMIC = ("K",)               # metrics scored on ln, σ = ln(sigma_factor)
+UNITS = {"theta_T": "degree", "theta_AB": "degree", "K": "m s-2", "V_l": "m s-1", "alpha": "m-1",
+         "peak": "1", "travel": "m", "trapped_fraction": "1"}
+KINDS = tuple(UNITS)
 
 
 @dataclass(frozen=True)
@@ -76,7 +82,10 @@ def K(V_i, L_mean, L_mean_se, trapped_fraction, min_trapped_fraction):
     weighted = bool(np.all(np.isfinite(s) & (s > 0)))
     w = 1.0 / s**2 if weighted else np.ones_like(x)
     X = np.column_stack([np.ones_like(x), x])
-    cov = np.linalg.inv((X.T * w) @ X)
+    try:
+        cov = np.linalg.inv((X.T * w) @ X)
+    except np.linalg.LinAlgError:   # SEs of ~1e-18 from identical distances (a resample of one ball)
+        return Metric(math.nan, reason="the weighted line through the run-ups is singular")
     slope = float((cov @ ((X.T * w) @ y))[1])
     if slope <= 0:
         return Metric(math.nan, reason=f"L̃ does not grow with V_i² (slope {slope:.3g} s² m-1): no deceleration")
@@ -91,6 +100,32 @@ def K(V_i, L_mean, L_mean_se, trapped_fraction, min_trapped_fraction):
     hi = slope - z * slope_se
     ci = (1 / (2 * (slope + z * slope_se)), 1 / (2 * hi) if hi > 0 else math.inf)
     return Metric(1 / (2 * slope), ci if np.isfinite(slope_se) else (math.nan, math.nan))
+
+
+def V_l(V_i, L_mean, L_mean_se):
+    """V_l (m s-1): the smaller root of the phenomenological model fitted to one D's L̃(V_i) (free V_min).
+
+    Unlike the default run's fit (which may lend a and V_min from the largest D), each D is fitted on
+    its own run-ups; no CI (the sensitivity stage bootstraps over balls).
+    """
+    fit = phenomenological(V_i, L_mean, L_mean_se, n_boot=0)
+    if fit.reason or not np.isfinite(fit.V_l):
+        return Metric(math.nan, reason=fit.reason or "no V_l")
+    return Metric(float(fit.V_l))
+
+
+def travel(L_mean):
+    """The median L̃ (m) over the run-ups: the travel before trapping of the 6 mm video claim."""
+    L = np.asarray(L_mean, dtype=np.float64)
+    if not np.any(np.isfinite(L)):
+        return Metric(math.nan, reason="no run-up with a trapped ball")
+    return Metric(float(np.nanmedian(L)))
+
+
+def single(value, reason):
+    """A quantity read off one condition as it is: NaN carries the given reason."""
+    value = float(value)
+    return Metric(value) if np.isfinite(value) else Metric(math.nan, reason=reason)
 
 
 def term(name, value, target):
