@@ -28,7 +28,7 @@ INF = np.inf
 
 @njit(cache=True)
 def _rf(x, y, z):
-    """Carlson's symmetric elliptic integral R_F (duplication; relative error ~1e-16)."""
+    """Carlson's symmetric elliptic integral R_F (duplication; relative error ~1e-16); x, y, z >= 0, one 0 at most."""
     for _ in range(200):
         A = (x + y + z) / 3.0
         dx = 1.0 - x / A
@@ -54,23 +54,28 @@ def _arc_time(phi0, phi1, C, B):
 
     t = ∫ dφ/|ψ̇| = 2 ∫ du / sqrt((1-u²)(C + 2B u²)), u = sin(φ/2): Carlson R_F in closed form
     (C > 0: over the top; C < 0: with a turning point at u*² = -C/2B; C ≈ 0: the separatrix).
+    The separatrix's log form holds where C is negligible against 2B u² at both ends; an end at the top
+    (u = 0) with C = 0 exactly is the unstable equilibrium, reached or left only after an infinite time.
     """
     if phi0 == phi1:
         return 0.0
     u0 = math.sin(0.5 * phi0)
     u1 = math.sin(0.5 * phi1)
     b2 = 2.0 * B
-    if abs(C) < 1e-13 * b2:
+    # |C| < 1e-13 2B u² at both ends, written so that nothing underflows for u down to 1e-323
+    if 3.2e6 * math.sqrt(abs(C) / b2) < min(abs(u0), abs(u1)):
         a0 = abs(u0)
         a1 = abs(u1)
         l0 = math.log(a0 / (1.0 + math.sqrt(1.0 - a0 * a0)))
         l1 = math.log(a1 / (1.0 + math.sqrt(1.0 - a1 * a1)))
         return 2.0 / math.sqrt(b2) * abs(l1 - l0)
+    if C == 0.0:
+        return INF
     if C > 0.0:
         g0 = u0 * _rf(C * (1.0 - u0 * u0), C + b2 * u0 * u0, C)
         g1 = u1 * _rf(C * (1.0 - u1 * u1), C + b2 * u1 * u1, C)
         return 2.0 * abs(g1 - g0)
-    us2 = -C / b2
+    us2 = -C / b2   # = sin²(φ*/2) < 1: arcs are caps, |φ| < π
     w0 = math.sqrt(max(u0 * u0 - us2, 0.0) / (1.0 - us2))
     w1 = math.sqrt(max(u1 * u1 - us2, 0.0) / (1.0 - us2))
     h0 = w0 * _rf(us2 * (1.0 - w0 * w0), us2 + (1.0 - us2) * w0 * w0, us2)
@@ -100,9 +105,11 @@ def _arc_step(ball, t, t_max, theta, g, length, pieces):
             return ball, t, 0.0, -1, TIMEOUT, ERR_STUCK
     psi_end = p.psib if s > 0.0 else p.psia
     cphi = math.cos(phi)
+    C = om * om - 2.0 * B * math.sin(0.5 * phi) ** 2
     if s * phi < 0.0:
         ctn = cphi + rr * om * om / (2.0 * g)
-        if ctn <= 1.0:
+        # C > 0: it passes the top, even where the kinetic energy is below cos φ's resolution (ctn = 1)
+        if ctn <= 1.0 and C <= 0.0:
             psi_ev = math.copysign(math.acos(ctn), phi) - theta
             ev_kind = 1
         else:
@@ -120,8 +127,10 @@ def _arc_step(ball, t, t_max, theta, g, length, pieces):
     else:
         ev = 0
         psi1 = psi_end
-    C = om * om - 2.0 * B * math.sin(0.5 * phi) ** 2
     dt = _arc_time(phi, psi1 + theta, C, B)
+    if dt == INF:
+        # creeping up to (or off) the top on the separatrix: at rest on an unstable top
+        return ball, t, 0.0, -1, TIMEOUT, ERR_STUCK
     if t + dt > t_max:
         return ball, t, dt, -1, TIMEOUT, ERR_T_MAX
     t += dt
@@ -208,7 +217,7 @@ def _slide_step(ball, t, t_max, theta, g, ax, length, pieces):
             mode = ARC
             rr = q.rho
             psi = 0.0 if q.grain == GRAIN_SHEET else math.asin(min(1.0, max(-1.0, (x - q.cx) / rr)))
-            om = vx / (rr * math.cos(psi))
+            om = vx / (rr * math.cos(psi))   # cos ψ = 1: a flat joins smoothly only the sheet's quarter circle
             z = q.cz + rr * math.cos(psi)
             # does the normal force hold on the new arc?
             q2 = rr * rr * om * om - g * rr * math.cos(psi + theta)
@@ -232,7 +241,7 @@ def _collide(ball, p, e_n, mu, v_contact, g, theta, ax, az):
     else:
         dxq = x - p.cx
         dzq = z - p.cz
-        dq = math.sqrt(dxq * dxq + dzq * dzq)
+        dq = math.sqrt(dxq * dxq + dzq * dzq)   # = rho at a contact; 0 only with the centre inside the grain
         nx_ = dxq / dq
         nz_ = dzq / dq
         x = p.cx + p.rho * nx_

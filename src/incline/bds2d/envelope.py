@@ -42,7 +42,7 @@ def _circle_upper_x(x1, z1, r1, x2, z2, r2):
     dx = x2 - x1
     dz = z2 - z1
     d2 = dx * dx + dz * dz
-    d = math.sqrt(d2)
+    d = math.sqrt(d2)   # > 0: grain centres are 2 r_min apart at least
     a = (r1 * r1 - r2 * r2 + d2) / (2.0 * d)
     h = math.sqrt(max(r1 * r1 - a * a, 0.0))
     za = z1 + (a * dz + h * dx) / d

@@ -139,7 +139,9 @@ def _time_to(ox, ov, ax, X, direction):
         if dX <= 0.0:
             return 0.0
         if ax > 0.0:
-            return 2.0 * dX / (ov + math.sqrt(ov * ov + 2.0 * ax * dX))
+            den = ov + math.sqrt(ov * ov + 2.0 * ax * dX)
+            # den = 0 (ov = 0 and ax dX underflowing, θ below ~1e-320 rad) or dX = inf: never, as for ax = 0
+            return 2.0 * dX / den if den > 0.0 and dX < INF else INF
         if ov > 0.0:
             return dX / ov
         return INF
@@ -175,7 +177,8 @@ def _piece_root(lo, hi, px, pz, vx, vz, ax, az, kind, cx, cz, rho, g, gc):
                 r = -c0 / vz
                 return r if r <= hi else -1.0
             return -1.0
-        r = (vz + math.sqrt(vz * vz + 2.0 * gc * c0)) / gc
+        # a graze at the flight's apex can round the discriminant below 0: the touch is at the apex
+        r = (vz + math.sqrt(max(vz * vz + 2.0 * gc * c0, 0.0))) / gc
         return r if r <= hi else -1.0
     dx = px - cx
     dz = pz - cz
@@ -229,6 +232,7 @@ def _next_contact(px, pz, vx, vz, m0, t_lim, ax, az, g, gc, R, pieces, valid_x):
         else:
             direction = 1
             if nph == 2:
+                # ax > 0 here: with ax = 0, tstar = INF and the first phase returns (tb = INF ends it)
                 ox, ov, t0, t1 = px - vx * vx / (2.0 * ax), 0.0, tstar, INF
             else:
                 ox, ov, t0, t1 = px, vx, 0.0, INF

@@ -198,6 +198,9 @@ def _simulate(seed, offset, fixed_x, fixed_r, model, start, out, rec):
             n_arc += arcs
             nrec = _record(rec, nrec, t, ball, ball.mode, pieces[collided].grain, True)
             trapped, j, E = _stop_test(ball, pieces[ball.m], basins, g, ct, st)
+            if ball.mode == SLIDE and ball.vx == 0.0 and ax == 0.0:
+                # at rest on a level flat (θ = 0), where every point is a rest point: _slide_step stops it here
+                trapped = False
             if trapped and basins[j].right_top_x + margin > valid_x and not complete:
                 x_req = basins[j].right_top_x   # a grain still to come could lower the basin's right rim
             elif trapped and not math.isnan(basins[j].valley_x):
