@@ -88,7 +88,7 @@ def _project_contacts(n, normal_x, normal_z, overlap, dt, k, eta, kt, etat, mu, 
         nx_, ny_, nz_ = normal_x[j], 0.0, normal_z[j]
         delta = overlap[j]
         vx, vy, vz, wy = 0.1, 0.0, -1e-3 * nx_, 100.0
-        cfx, cfy, cfz, ctx, cty, ctz, sx, sy, sz = contact.contact_force(
+        cfx, cfy, cfz, ctx, cty, ctz, sx, sy, sz, _, _ = contact.contact_force(
             nx_, ny_, nz_, delta, False, vx, vy, vz, 0.0, wy, 0.0, vx, vy, vz, 0.0, wy, 0.0,
             sx, sy, sz, R, k, eta, kt, etat, mu, 0, 0, dt)
         fx += cfx

@@ -84,10 +84,10 @@ def test_no_chatter_at_rest():
 
 @pytest.mark.parametrize("theta", [0.0, 1.5])
 def test_rolling_work_is_the_energy_lost(theta):
-    """A ball rolled to rest on the base: the rolling torque's work equals the energy lost within 1e-3."""
+    """A ball rolled to rest on the base: the ledger's rolling channels hold the energy lost within 1e-3."""
     D, v0 = 2e-3, 0.15
     R = D / 2
-    params = dem3d.Params(mu_roll=MU_ROLL)
+    params = dem3d.Params(mu_roll=MU_ROLL, ledger=True)
     ds = roll(params, D, theta, v0, t_max=1.0)
     m = params.density * 4 / 3 * math.pi * R**3
     inertia = 0.4 * m * R**2
@@ -101,7 +101,8 @@ def test_rolling_work_is_the_energy_lost(theta):
 
     assert float(ds.vx[-1]) == pytest.approx(0.0, abs=1e-6), "the ball must have come to rest"
     lost = energy(0) - energy(-1)
-    assert -ds.attrs["roll_work"] == pytest.approx(lost, rel=1e-3)
+    rolling = ds.attrs["loss_rolling_friction"] + ds.attrs["loss_rolling_dashpot"]
+    assert rolling == pytest.approx(lost, rel=1e-3)
 
 
 def test_reduced_lever_holds_less_than_the_ball_lever():

@@ -61,8 +61,60 @@ def setup(bed, D, theta_deg, params, t_max, sample_every, stop_rule, jumps=True)
         ny=grid["ny"], list_cap=max(16, span * span * grid["occupancy"]),
         v_stop=float(params.v_stop), t_rest=float(params.t_rest), t_hold=float(params.t_hold), n_max=int(math.floor(t_max / dt + 1e-9)),
         sample_every=int(sample_every), stop_rule=bool(stop_rule), jumps=bool(jumps),
+        flight_min=flight_threshold(bed, R),
     )
     return grid, s
+
+
+def flight_threshold(bed, R):
+    """The shortest flight the ledger counts: one mean grain spacing sqrt(area / grains) of the bed
+    (the ball passes over at least one grain: shorter losses of contact are chatter and micro-hops);
+    R on a bed without grains."""
+    n = int(bed.sizes["grain"])
+    if n == 0:
+        return float(R)
+    return math.sqrt(float(bed.attrs["length"]) * float(bed.attrs["width"]) / n)
+
+
+LEDGER = {   # the per-ball energy ledger and flight statistics (kernel.run_ball says how the balance closes)
+    "kinetic_start": ("J", "kinetic energy (translation and spin) at launch"),
+    "kinetic_off_sheet": ("J", "kinetic energy when the ball last left the launch sheet"),
+    "kinetic_end": ("J", "kinetic energy at the end of the run"),
+    "gravity_work": ("J", "work of gravity from launch to the end of the run"),
+    "gravity_work_bed": ("J", "work of gravity from leaving the sheet to the end of the run"),
+    "elastic_start": ("J", "energy stored in the contact springs at launch"),
+    "elastic_end": ("J", "energy stored in the contact springs at the end of the run"),
+    "loss_normal_dashpot": ("J", "energy dissipated by the normal dashpots"),
+    "loss_tangential_dashpot": ("J", "energy dissipated by the tangential dashpots below the Coulomb cap"),
+    "loss_sliding": ("J", "energy dissipated by Coulomb sliding (tangential force at its cap)"),
+    "loss_rolling_friction": ("J", "energy dissipated by the rolling-resistance torque at its cap"),
+    "loss_rolling_dashpot": ("J", "energy dissipated by the rolling dashpot below the cap"),
+    "energy_residual": ("J", "launch energy not found at the end nor in any channel: the integrator's error"),
+    "n_flights_long": ("1", "flights (no contact) carrying the ball at least flight_min downhill"),
+    "flight_length_mean": ("1", "mean downhill length of those flights, in mean grain spacings"),
+    "flight_share": ("1", "share of the downhill path after the sheet covered by those flights"),
+    "grains_touched_per_length": ("m-1", "distinct grains touched per metre of downhill path"),
+}
+LOSSES = ("loss_normal_dashpot", "loss_tangential_dashpot", "loss_sliding", "loss_rolling_friction",
+          "loss_rolling_dashpot")
+
+
+def _ledger(res, s, bed):
+    """The ledger's per-ball arrays from the kernel's records."""
+    out = {name: res[name].astype(np.float64) for name in LEDGER if name in res.dtype.names}
+    out["gravity_work_bed"] = s.mass * (s.gx * (res["x"] - res["x_off_sheet"]) + s.gz * (res["z"] - res["z_off_sheet"]))
+    out["energy_residual"] = (out["kinetic_start"] + out["elastic_start"] + out["gravity_work"] - out["kinetic_end"]
+                              - out["elastic_end"] - sum(out[name] for name in LOSSES))
+    path = res["x"] - res["x_off_sheet"]
+    spacing = flight_threshold(bed, s.R) if bed.sizes["grain"] else math.nan
+    with np.errstate(invalid="ignore", divide="ignore"):
+        out["n_flights_long"] = res["n_flights_long"].astype(np.int32)
+        out["flight_length_mean"] = np.where(res["n_flights_long"] > 0, res["flight_long_length"]
+                                             / np.maximum(res["n_flights_long"], 1) / spacing, 0.0)
+        out["flight_share"] = np.where(path > 0, res["flight_long_length"] / np.where(path > 0, path, 1.0), 0.0)
+        out["grains_touched_per_length"] = np.where(path > 0, res["n_grains_touched"] / np.where(path > 0, path, 1.0),
+                                                    0.0)
+    return out
 
 
 def _error_reason(code, t, value, partner):
@@ -127,7 +179,8 @@ def trace(bed, D, theta_deg, pos, vel, omega, params=None, t_max=None, sample_dt
         flights = np.zeros((nf, 3))
         result = np.zeros(1, dtype=kernel.RESULT)
         kernel.run_ball(p0, v0, w0, s, grid["x"], grid["y"], grid["z"], grid["r"], grid["id"], grid["start"],
-                        samples, events, flights, result, 0)
+                        samples, events, flights, result, 0,
+                        np.zeros(bed.sizes["grain"], dtype=np.bool_) if params.ledger else None)
         out = result[0]
         if not out["overflow"]:
             break
@@ -166,8 +219,9 @@ def trace(bed, D, theta_deg, pos, vel, omega, params=None, t_max=None, sample_dt
         n_contact_steps=int(out["contact_steps"]), n_free_steps=int(out["free_steps"]),
         n_jumps=int(out["jumps"]), n_jumped_steps=int(out["jumped_steps"]),
         n_list_builds=int(out["list_builds"]), mu_roll=params.mu_roll, roll_lever=params.roll_lever,
-        roll_work=float(out["roll_work"]),
     )
+    if params.ledger:
+        ds.attrs.update({name: float(value[0]) for name, value in _ledger(result, s, bed).items()})
     return ds
 
 
@@ -205,7 +259,7 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
     while done < n_balls:
         sl = slice(done, min(n_balls, done + chunk))
         kernel.run_many(p0[sl], v0[sl], w0[sl], s, grid["x"], grid["y"], grid["z"], grid["r"], grid["id"],
-                        grid["start"], res[sl])
+                        grid["start"], res[sl], int(bed.sizes["grain"]) if params.ledger else None)
         done = sl.stop
         if progress is not None:
             progress(done, n_balls)
@@ -227,6 +281,10 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
                                          V_i=float(V_i), dt=dt, t_c=params.t_c),
                               error_reason=reasons)
     ds["y_start"] = ("ball", ys, {"units": "m", "long_name": "lateral launch position"})
+    if params.ledger:
+        for name, values in _ledger(res, s, bed).items():
+            units, long_name = LEDGER[name]
+            ds[name] = ("ball", values, {"units": units, "long_name": long_name})
     if diagnostics:
         for name, field in (("n_contact_steps", "contact_steps"), ("n_free_steps", "free_steps"),
                             ("n_jumps", "jumps"), ("n_jumped_steps", "jumped_steps"),

@@ -153,14 +153,16 @@ def effective_restitution(params):
     return -math.exp(-gam * ts) * (math.cos(om * ts) - gam / om * math.sin(om * ts))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def contact_force(nx_, ny_, nz_, delta, is_new, vx, vy, vz, wx, wy, wz, hx, hy, hz, hwx, hwy, hwz,
                    xx, xy, xz, R, k, eta, kt0, etat0, mu, law, clip, dt):
     """One contact's force on the ball and its new tangential spring (scalars in, scalars out).
 
     n points from the partner to the ball's centre; v, w are the predicted velocities the dashpots
     see, h, hw the half-step ones the spring grows with; xx, xy, xz the spring before the step.
-    Returns (force, torque, spring) as 9 numbers.
+    Returns (force, torque, spring) as 9 numbers, then what the energy ledger splits the force by: the
+    normal dashpot's part of F_n (as applied: with clipping, what cancels the spring) and whether the
+    tangential force sits at its Coulomb cap (below it the tangential dashpot's part is F_t + k_t ξ).
     """
     # contact-point velocity (partner fixed); the contact point sits at -R n from the centre
     cvx = vx - R * (wy * nz_ - wz * ny_)
@@ -184,13 +186,15 @@ def contact_force(nx_, ny_, nz_, delta, is_new, vx, vy, vz, wx, wy, wz, hx, hy, 
                 # a first sample a hair deeper than one step (rounding): the same weights, continuous
                 wd = 1.5
                 spring = delta + 0.125 * sv
-        fn = k * spring - wd * eta * vn
+        fs = k * spring
+        fn = fs - wd * eta * vn
         kt = kt0
         etat = wd * etat0
     else:
         sd = math.sqrt(delta)
         qd = math.sqrt(sd)
-        fn = k * delta * sd - eta * qd * vn
+        fs = k * delta * sd
+        fn = fs - eta * qd * vn
         kt = kt0 * sd
         etat = etat0 * qd
     if clip and fn < 0.0:
@@ -213,7 +217,8 @@ def contact_force(nx_, ny_, nz_, delta, is_new, vx, vy, vz, wx, wy, wz, hx, hy, 
     ftz = -kt * xz - etat * vtz
     ft2 = ftx * ftx + fty * fty + ftz * ftz
     flim = mu * max(fn, 0.0)
-    if ft2 > flim * flim:
+    capped = ft2 > flim * flim
+    if capped:
         s = flim / math.sqrt(ft2)
         ftx *= s
         fty *= s
@@ -226,7 +231,7 @@ def contact_force(nx_, ny_, nz_, delta, is_new, vx, vy, vz, wx, wy, wz, hx, hy, 
     # torque (-R n) x F_t
     return (fn * nx_ + ftx, fn * ny_ + fty, fn * nz_ + ftz,
             -R * (ny_ * ftz - nz_ * fty), -R * (nz_ * ftx - nx_ * ftz), -R * (nx_ * fty - ny_ * ftx),
-            xx, xy, xz)
+            xx, xy, xz, fn - fs, capped)
 
 
 @njit(cache=True, inline="always")
@@ -237,10 +242,10 @@ def rolling_torque(nx_, ny_, nz_, fn, wx, wy, wz, hwx, hwy, hwz, mx, my, mz, lev
     partner is fixed), and is capped at μ_r · lever · F_n; below the cap a dashpot -c_r ω_r adds to
     it (the sum capped at μ_r · lever · F_n too), at the cap the damping is off. w is the predicted
     angular velocity the dashpot sees, hw the half-step one the spring grows with. Returns (torque,
-    spring) as 6 numbers.
+    spring) as 6 numbers and whether the spring sits at its cap (the energy ledger's split).
     """
     if fn <= 0.0 or lever <= 0.0:
-        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, True    # a cap of zero
     hwn = hwx * nx_ + hwy * ny_ + hwz * nz_
     # keep the spring in the current tangent plane, then grow it
     mn = mx * nx_ + my * ny_ + mz * nz_
@@ -254,7 +259,7 @@ def rolling_torque(nx_, ny_, nz_, fn, wx, wy, wz, hwx, hwy, hwz, mx, my, mz, lev
         mx *= s
         my *= s
         mz *= s
-        return mx, my, mz, mx, my, mz
+        return mx, my, mz, mx, my, mz, True
     wn = wx * nx_ + wy * ny_ + wz * nz_
     tx = mx - cr * (wx - wn * nx_)
     ty = my - cr * (wy - wn * ny_)
@@ -268,4 +273,4 @@ def rolling_torque(nx_, ny_, nz_, fn, wx, wy, wz, hwx, hwy, hwz, mx, my, mz, lev
         tx *= s
         ty *= s
         tz *= s
-    return tx, ty, tz, mx, my, mz
+    return tx, ty, tz, mx, my, mz, False

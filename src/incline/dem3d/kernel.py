@@ -26,6 +26,7 @@ Setup = collections.namedtuple("Setup", [
     "top", "sheet", "plane_length", "overlap_max",             # the walls and the strip
     "skin", "rmax", "zgmax", "width", "x0", "cx", "cy", "nx", "ny", "list_cap",   # the grid
     "v_stop", "t_rest", "t_hold", "n_max", "sample_every", "stop_rule", "jumps",  # the run
+    "flight_min",                                              # the shortest flight the statistics count
 ])
 
 RESULT = np.dtype([
@@ -35,7 +36,14 @@ RESULT = np.dtype([
     ("n_samples", np.int64), ("n_events", np.int64), ("n_flights", np.int64), ("overflow", np.int64),
     ("contacts_at_end", np.int64),
     ("x", np.float64), ("y", np.float64), ("z", np.float64), ("error_value", np.float64),
-    ("error_partner", np.float64), ("takeoff_x", np.float64), ("roll_work", np.float64),
+    ("error_partner", np.float64), ("takeoff_x", np.float64),
+    # the energy ledger (J) and flight statistics; run_ball's docstring says how they close
+    ("kinetic_start", np.float64), ("kinetic_end", np.float64), ("gravity_work", np.float64),
+    ("elastic_start", np.float64), ("elastic_end", np.float64),
+    ("loss_normal_dashpot", np.float64), ("loss_tangential_dashpot", np.float64), ("loss_sliding", np.float64),
+    ("loss_rolling_friction", np.float64), ("loss_rolling_dashpot", np.float64),
+    ("kinetic_off_sheet", np.float64), ("x_off_sheet", np.float64), ("z_off_sheet", np.float64),
+    ("n_flights_long", np.int64), ("flight_long_length", np.float64), ("n_grains_touched", np.int64),
 ])
 
 MAXC = 16  # simultaneous contacts a ball can hold
@@ -49,6 +57,8 @@ NEVER = 1 << 60
 @njit(cache=True)
 def _flight_steps(speed, gnorm, gap, dt):
     """Whole steps the ball can fly before its surface can have moved by gap."""
+    if gap <= 0.0:
+        return 0    # touching: no step is free of contact (and 0/0 at rest)
     if gnorm > 0.0:
         t = 2.0 * gap / (speed + math.sqrt(speed * speed + 2.0 * gnorm * gap))
     elif speed > 0.0:
@@ -126,22 +136,63 @@ def _record(samples, i, t, px, py, pz, vx, vy, vz, wx, wy, wz):
     samples[i, 9] = wz
 
 
+@njit(cache=True, inline="always")
+def _sheet_contact(px, pz, top, R):
+    """The launch sheet: a half-plane at height top for x < 0, its edge a line along y at (0, top).
+    Returns (touching, n_x, n_z, overlap)."""
+    hgt = pz - top
+    if px <= 0.0:
+        return hgt < R, 0.0, 1.0, R - hgt
+    d = math.sqrt(px * px + hgt * hgt)
+    if d < R and d > 0.0:
+        return True, px / d, hgt / d, R - d
+    return False, 0.0, 1.0, 0.0
+
+
+@njit(cache=True, inline="always")
+def _power(fx, fy, fz, tx, ty, tz, vx, vy, vz, wx, wy, wz):
+    return fx * vx + fy * vy + fz * vz + tx * wx + ty * wy + tz * wz
+
+
+@njit(cache=True, inline="always")
+def _normal_energy(k, delta, law):
+    """Elastic energy of the normal spring at overlap delta."""
+    if law == 0:
+        return 0.5 * k * delta * delta
+    return 0.4 * k * delta * delta * math.sqrt(delta)
+
+
 @njit(cache=True)
-def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, flights, results, b):
+def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, flights, results, b, touched):
     """Simulate one ball to rest, escape, timeout or error; write its end into results[b] (RESULT).
 
     samples (ns, 10): t, x, y, z, vx, vy, vz, wx, wy, wz every s.sample_every steps (0: none).
     events (ne, 3): t, x, partner of each contact that begins. flights (nf, 3): takeoff time,
     landing time, x distance flown. Arrays of length 0 record nothing; `overflow` flags a full one.
+    touched: None (no energy ledger) or a zeroed bool array over the bed's grains (the ledger, and the
+    grains it has touched); numba compiles the two cases apart, pruning the ledger's branches from the
+    hot path when it is off (`touched is not None` on an argument is decided at compile time).
     The state lives in scalars and the step calls only functions of scalars: a call that passes
     arrays, even one on a branch taken once in a thousand steps, costs reference counting on every
     step (measured: 39 → 69 ns for one contact), so the sampling and the contact search are written
     out in the loop and only the flight's helpers, called once per jump, take arrays.
+
+    The energy ledger (touched given): velocity Verlet changes the kinetic energy over the two half kicks
+    around a force evaluation by exactly dt F·v + dt T·ω at that evaluation's synchronised v, ω (the
+    a dt/4 terms of the two halves cancel; the run's first and last evaluations get one half each).
+    So each dissipative part of the force, summed per channel at an evaluation, is charged dt times
+    its power there. Below its cap a spring stores ½ k x²; at the cap (Coulomb sliding, rolling
+    friction) the whole force is the channel's, and the stored energy a spring loses to its cap, or
+    when its contact ends, is charged to that channel too. What is left of the balance is the
+    integrator's error in the conservative springs (tests/physics/test_dem3d_ledger.py).
     """
     dt = s.dt
+    hdt = 0.5 * dt
     R = s.R
-    inv_m = 1.0 / s.mass
-    inv_i = 1.0 / s.inertia
+    mass = s.mass
+    inertia = s.inertia
+    inv_m = 1.0 / mass
+    inv_i = 1.0 / inertia
     gxx = s.gx
     gyy = s.gy
     gzz = s.gz
@@ -157,6 +208,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     cr0 = s.cr0
     law = s.law
     clip = s.clip
+    flight_min = s.flight_min
     vstop2 = s.v_stop * s.v_stop
     rest_need = int(math.ceil(s.t_rest / dt - 1e-9))
     # the static hold (api.setup says why it cannot catch a rolling ball); it needs the rolling cap
@@ -180,7 +232,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     lr = np.empty(cap)
     lid = np.empty(cap, dtype=np.int64)
     tab_id = np.zeros((2, MAXC), dtype=np.int64)
-    tab_xi = np.zeros((2, MAXC, 6))   # per contact: tangential spring, rolling torque spring
+    tab_xi = np.zeros((2, MAXC, 8))   # per contact: tangential spring, rolling spring, their energies
+    matched = np.zeros(MAXC, dtype=np.bool_)    # the last step's contacts found again in this one
     cnx = np.empty(MAXC)
     cny = np.empty(MAXC)
     cnz = np.empty(MAXC)
@@ -231,12 +284,34 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     next_sample = 0
     worst = 0.0
     worst_id = 0
-    roll_work = 0.0
     dts = 0.0    # the springs do not grow in the evaluation at t = 0
     first = True
+    # the ledger: energies charged to each channel (J), the springs' stored energy, flights
+    e_ndash = 0.0
+    e_tdash = 0.0
+    e_slide = 0.0
+    e_rfric = 0.0
+    e_rdash = 0.0
+    stored = 0.0
+    stored_start = 0.0
+    ke_off = 0.5 * mass * (vx * vx + vy * vy + vz * vz) + 0.5 * inertia * (wx * wx + wy * wy + wz * wz)
+    x_off = px
+    z_off = pz
+    on_sheet = False
+    n_long = 0
+    long_length = 0.0
+    n_touched = 0
+    last_half = False     # the run ended right after an evaluation's second half kick
+    # each channel's force and torque at the last evaluation
+    ndx = ndy = ndz = 0.0
+    tdfx = tdfy = tdfz = tdtx = tdty = tdtz = 0.0
+    slfx = slfy = slfz = sltx = slty = sltz = 0.0
+    rftx = rfty = rftz = 0.0
+    rdtx = rdty = rdtz = 0.0
 
     while status < 0:
         if not first:
+            last_half = False
             ddx = px - bx
             ddy = py - by
             ddz = pz - bz
@@ -279,7 +354,6 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
                         break
                     continue
             # velocity Verlet: half kick, drift, predicted end velocity for the dashpots
-            hdt = 0.5 * dt
             hx = vx + hdt * ax
             hy = vy + hdt * ay
             hz = vz + hdt * az
@@ -324,10 +398,15 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
                     too_many = True
                     break
                 d = math.sqrt(d2)
-                inv = 1.0 / d
-                cnx[nn] = ex * inv
-                cny[nn] = ey * inv
-                cnz[nn] = ez * inv
+                if d > 0.0:
+                    inv = 1.0 / d
+                    cnx[nn] = ex * inv
+                    cny[nn] = ey * inv
+                    cnz[nn] = ez * inv
+                else:     # centres coincide: no normal, and an overlap the check below reports
+                    cnx[nn] = 0.0
+                    cny[nn] = 0.0
+                    cnz[nn] = 1.0
                 cdl[nn] = lim - d
                 cid[nn] = lid[q]
                 clv[nn] = R * lr[q] / lim if reduced else R
@@ -340,29 +419,19 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             cid[nn] = BASE
             clv[nn] = R     # a plane: the reduced radius is R too
             nn += 1
+        was_on_sheet = on_sheet
+        on_sheet = False
         if sheet and px < R and pz > top and nn < MAXC:
-            # the sheet: a half-plane at top for x < 0, its edge a line along y at (0, top); it is
-            # the smooth launch sheet, with no rolling resistance (lever 0)
-            hgt = pz - top
-            if px <= 0.0:
-                if hgt < R:
-                    cnx[nn] = 0.0
-                    cny[nn] = 0.0
-                    cnz[nn] = 1.0
-                    cdl[nn] = R - hgt
-                    cid[nn] = SHEET
-                    clv[nn] = 0.0
-                    nn += 1
-            else:
-                d = math.sqrt(px * px + hgt * hgt)
-                if d < R:
-                    cnx[nn] = px / d
-                    cny[nn] = 0.0
-                    cnz[nn] = hgt / d
-                    cdl[nn] = R - d
-                    cid[nn] = SHEET
-                    clv[nn] = 0.0
-                    nn += 1
+            # the smooth launch sheet has no rolling resistance (lever 0)
+            on_sheet, snx, snz, sdl = _sheet_contact(px, pz, top, R)
+            if on_sheet:
+                cnx[nn] = snx
+                cny[nn] = 0.0
+                cnz[nn] = snz
+                cdl[nn] = sdl
+                cid[nn] = SHEET
+                clv[nn] = 0.0
+                nn += 1
         if too_many or nn >= MAXC:
             status = ST_ERROR
             err = ERR_CONTACTS
@@ -380,8 +449,16 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
         rtx = 0.0
         rty = 0.0
         rtz = 0.0
+        if touched is not None:
+            ndx = ndy = ndz = 0.0
+            tdfx = tdfy = tdfz = tdtx = tdty = tdtz = 0.0
+            slfx = slfy = slfz = sltx = slty = sltz = 0.0
+            rftx = rfty = rftz = 0.0
+            rdtx = rdty = rdtz = 0.0
+            stored = 0.0
+            for q in range(n_old):
+                matched[q] = False
         worst = 0.0
-        t_now = step * dt
         mobilised = nn != n_old    # a contact made or lost is no static hold
         for c in range(nn):
             pid = cid[c]
@@ -392,6 +469,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             mx = 0.0
             my = 0.0
             mz = 0.0
+            e_t_old = 0.0
+            e_r_old = 0.0
             for q in range(n_old):
                 if tab_id[old, q] == pid:
                     is_new = False
@@ -401,13 +480,20 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
                     mx = tab_xi[old, q, 3]
                     my = tab_xi[old, q, 4]
                     mz = tab_xi[old, q, 5]
+                    if touched is not None:
+                        e_t_old = tab_xi[old, q, 6]
+                        e_r_old = tab_xi[old, q, 7]
+                        matched[q] = True
                     break
             delta = cdl[c]
             if delta > worst:
                 worst = delta
                 worst_id = pid
-            cfx, cfy, cfz, ctx, cty, ctz, xx, xy, xz = contact_force(
-                cnx[c], cny[c], cnz[c], delta, is_new, ux, uy, uz, uwx, uwy, uwz, hx, hy, hz,
+            ncx = cnx[c]
+            ncy = cny[c]
+            ncz = cnz[c]
+            cfx, cfy, cfz, ctx, cty, ctz, xx, xy, xz, fnd, slid = contact_force(
+                ncx, ncy, ncz, delta, is_new, ux, uy, uz, uwx, uwy, uwz, hx, hy, hz,
                 hwx, hwy, hwz, xx, xy, xz, R, k, eta, kt, etat, mu, law, clip, dts)
             fx += cfx
             fy += cfy
@@ -415,21 +501,66 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             tx += ctx
             ty += cty
             tz += ctz
+            if touched is not None:
+                fn = cfx * ncx + cfy * ncy + cfz * ncz
+                ndx += fnd * ncx
+                ndy += fnd * ncy
+                ndz += fnd * ncz
+                ktc = kt if law == 0 else kt * math.sqrt(delta)    # the law's k_t (∝ √δ for hertz)
+                e_t = 0.5 * ktc * (xx * xx + xy * xy + xz * xz)
+                if slid:
+                    slfx += cfx - fn * ncx
+                    slfy += cfy - fn * ncy
+                    slfz += cfz - fn * ncz
+                    sltx += ctx
+                    slty += cty
+                    sltz += ctz
+                    e_slide += e_t_old - e_t
+                else:
+                    # the dashpot's part of F_t = -k_t ξ - η_t v_t
+                    dfx = cfx - fn * ncx + ktc * xx
+                    dfy = cfy - fn * ncy + ktc * xy
+                    dfz = cfz - fn * ncz + ktc * xz
+                    tdfx += dfx
+                    tdfy += dfy
+                    tdfz += dfz
+                    tdtx += -R * (ncy * dfz - ncz * dfy)
+                    tdty += -R * (ncz * dfx - ncx * dfz)
+                    tdtz += -R * (ncx * dfy - ncy * dfx)
+                tab_xi[new, c, 6] = e_t
+                stored += _normal_energy(k, delta, law) + e_t
+                if is_new and pid >= 0 and not touched[pid]:
+                    touched[pid] = True
+                    n_touched += 1
             if rolling:
                 lever = clv[c]
-                fn = cfx * cnx[c] + cfy * cny[c] + cfz * cnz[c]
+                fn = cfx * ncx + cfy * ncy + cfz * ncz
                 kf = 1.0 if law == 0 else 1.5 * math.sqrt(delta)   # tangent stiffness / k
-                rmx, rmy, rmz, mx, my, mz = rolling_torque(
-                    cnx[c], cny[c], cnz[c], fn, uwx, uwy, uwz, hwx, hwy, hwz, mx, my, mz, lever,
-                    kr0 * kf * lever * lever, cr0 * math.sqrt(kf) * lever, mu_r, dts)
+                krc = kr0 * kf * lever * lever
+                rmx, rmy, rmz, mx, my, mz, at_cap = rolling_torque(
+                    ncx, ncy, ncz, fn, uwx, uwy, uwz, hwx, hwy, hwz, mx, my, mz, lever,
+                    krc, cr0 * math.sqrt(kf) * lever, mu_r, dts)
                 rtx += rmx
                 rty += rmy
                 rtz += rmz
+                if touched is not None:
+                    e_r = 0.5 * (mx * mx + my * my + mz * mz) / krc if krc > 0.0 else 0.0
+                    if at_cap:
+                        rftx += rmx
+                        rfty += rmy
+                        rftz += rmz
+                        e_rfric += e_r_old - e_r
+                    else:
+                        rdtx += rmx - mx
+                        rdty += rmy - my
+                        rdtz += rmz - mz
+                    tab_xi[new, c, 7] = e_r
+                    stored += e_r
                 if hold_need > 0 and not mobilised:
                     mmax = mu_r * lever * fn
-                    ftx = cfx - fn * cnx[c]
-                    fty = cfy - fn * cny[c]
-                    ftz = cfz - fn * cnz[c]
+                    ftx = cfx - fn * ncx
+                    fty = cfy - fn * ncy
+                    ftz = cfz - fn * ncz
                     flim = mu * fn
                     mobilised = (fn <= 0.0 or is_new
                                  or mx * mx + my * my + mz * mz >= near * mmax * mmax
@@ -445,12 +576,18 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
                 if pid >= BASE:
                     n_coll += 1
                 if n_e < ne_cap:
-                    events[n_e, 0] = t_now
+                    events[n_e, 0] = step * dt
                     events[n_e, 1] = px
                     events[n_e, 2] = pid
                     n_e += 1
                 elif ne_cap > 0:
                     overflow = 1
+        if touched is not None:
+            # a contact that ended takes its springs' stored energy with it
+            for q in range(n_old):
+                if not matched[q]:
+                    e_slide += tab_xi[old, q, 6]
+                    e_rfric += tab_xi[old, q, 7]
         cur = new
         n_old = nn
         nc = nn
@@ -463,42 +600,65 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
 
         if first:
             first = False
-            if rolling:
-                # this torque acts over the first half kick only
-                roll_work += 0.5 * dt * (rtx * wx + rty * wy + rtz * wz)
+            if touched is not None:
+                # this evaluation acts over the first half kick only: dt/2 F·(v + dt/4 a)
+                stored_start = stored
+                qx = vx + 0.5 * hdt * ax
+                qy = vy + 0.5 * hdt * ay
+                qz = vz + 0.5 * hdt * az
+                qwx = wx + 0.5 * hdt * alx
+                qwy = wy + 0.5 * hdt * aly
+                qwz = wz + 0.5 * hdt * alz
+                e_ndash -= hdt * _power(ndx, ndy, ndz, 0.0, 0.0, 0.0, qx, qy, qz, qwx, qwy, qwz)
+                e_tdash -= hdt * _power(tdfx, tdfy, tdfz, tdtx, tdty, tdtz, qx, qy, qz, qwx, qwy, qwz)
+                e_slide -= hdt * _power(slfx, slfy, slfz, sltx, slty, sltz, qx, qy, qz, qwx, qwy, qwz)
+                e_rfric -= hdt * _power(0.0, 0.0, 0.0, rftx, rfty, rftz, qx, qy, qz, qwx, qwy, qwz)
+                e_rdash -= hdt * _power(0.0, 0.0, 0.0, rdtx, rdty, rdtz, qx, qy, qz, qwx, qwy, qwz)
             if every > 0 and samples.shape[0] > 0:
                 _record(samples, 0, 0.0, px, py, pz, vx, vy, vz, wx, wy, wz)
                 n_s = 1
                 next_sample = every
             continue
 
-        hdt = 0.5 * dt
         vx = hx + hdt * ax
         vy = hy + hdt * ay
         vz = hz + hdt * az
         wx = hwx + hdt * alx
         wy = hwy + hdt * aly
         wz = hwz + hdt * alz
-        if rolling:
-            roll_work += dt * (rtx * wx + rty * wy + rtz * wz)
+        if touched is not None:
+            e_ndash -= dt * _power(ndx, ndy, ndz, 0.0, 0.0, 0.0, vx, vy, vz, wx, wy, wz)
+            e_tdash -= dt * _power(tdfx, tdfy, tdfz, tdtx, tdty, tdtz, vx, vy, vz, wx, wy, wz)
+            e_slide -= dt * _power(slfx, slfy, slfz, sltx, slty, sltz, vx, vy, vz, wx, wy, wz)
+            e_rfric -= dt * _power(0.0, 0.0, 0.0, rftx, rfty, rftz, vx, vy, vz, wx, wy, wz)
+            e_rdash -= dt * _power(0.0, 0.0, 0.0, rdtx, rdty, rdtz, vx, vy, vz, wx, wy, wz)
+            last_half = True
+            if was_on_sheet and not on_sheet:
+                ke_off = 0.5 * mass * (vx * vx + vy * vy + vz * vz) + 0.5 * inertia * (wx * wx + wy * wy + wz * wz)
+                x_off = px
+                z_off = pz
         if nc > 0:
             contact_steps += 1
         else:
             free_steps += 1
             air_steps += 1
         if had > 0 and nc == 0:
-            takeoff_t = t_now
+            takeoff_t = step * dt
             takeoff_x = px
-        elif had == 0 and nc > 0 and nf_cap > 0:
-            if n_f < nf_cap:
-                flights[n_f, 0] = takeoff_t
-                flights[n_f, 1] = t_now
-                flights[n_f, 2] = px - takeoff_x
-                n_f += 1
-            else:
-                overflow = 1
-        if not (px == px and py == py and pz == pz and vx == vx and vy == vy and vz == vz
-                and wx == wx and wy == wy and wz == wz):
+        elif had == 0 and nc > 0:
+            if px - takeoff_x >= flight_min:
+                n_long += 1
+                long_length += px - takeoff_x
+            if nf_cap > 0:
+                if n_f < nf_cap:
+                    flights[n_f, 0] = takeoff_t
+                    flights[n_f, 1] = step * dt
+                    flights[n_f, 2] = px - takeoff_x
+                    n_f += 1
+                else:
+                    overflow = 1
+        state = px + py + pz + vx + vy + vz + wx + wy + wz    # NaN if any part is (or two infinities)
+        if state != state:
             status = ST_ERROR
             err = ERR_NAN
             break
@@ -507,7 +667,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             err = ERR_OVERLAP
             break
         if every > 0 and step == next_sample and n_s < samples.shape[0]:
-            samples[n_s, 0] = t_now
+            samples[n_s, 0] = step * dt
             samples[n_s, 1] = px
             samples[n_s, 2] = py
             samples[n_s, 3] = pz
@@ -536,6 +696,20 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             status = ST_TIMEOUT
             break
 
+    if touched is not None and last_half:
+        # the last evaluation's second half kick only: take back dt/2 F·(v + dt/4 a)
+        qx = vx + 0.5 * hdt * ax
+        qy = vy + 0.5 * hdt * ay
+        qz = vz + 0.5 * hdt * az
+        qwx = wx + 0.5 * hdt * alx
+        qwy = wy + 0.5 * hdt * aly
+        qwz = wz + 0.5 * hdt * alz
+        e_ndash += hdt * _power(ndx, ndy, ndz, 0.0, 0.0, 0.0, qx, qy, qz, qwx, qwy, qwz)
+        e_tdash += hdt * _power(tdfx, tdfy, tdfz, tdtx, tdty, tdtz, qx, qy, qz, qwx, qwy, qwz)
+        e_slide += hdt * _power(slfx, slfy, slfz, sltx, slty, sltz, qx, qy, qz, qwx, qwy, qwz)
+        e_rfric += hdt * _power(0.0, 0.0, 0.0, rftx, rfty, rftz, qx, qy, qz, qwx, qwy, qwz)
+        e_rdash += hdt * _power(0.0, 0.0, 0.0, rdtx, rdty, rdtz, qx, qy, qz, qwx, qwy, qwz)
+
     out = results[b]
     out.status = status
     out.steps = step
@@ -559,15 +733,36 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     out.error_value = worst / R
     out.error_partner = worst_id
     out.takeoff_x = takeoff_x
-    out.roll_work = roll_work
+    out.kinetic_start = 0.5 * mass * (v0[0] * v0[0] + v0[1] * v0[1] + v0[2] * v0[2]) \
+        + 0.5 * inertia * (w0[0] * w0[0] + w0[1] * w0[1] + w0[2] * w0[2])
+    out.kinetic_end = 0.5 * mass * (vx * vx + vy * vy + vz * vz) + 0.5 * inertia * (wx * wx + wy * wy + wz * wz)
+    out.gravity_work = mass * (gxx * (px - p0[0]) + gyy * (py - p0[1]) + gzz * (pz - p0[2]))
+    out.elastic_start = stored_start
+    out.elastic_end = stored
+    out.loss_normal_dashpot = e_ndash
+    out.loss_tangential_dashpot = e_tdash
+    out.loss_sliding = e_slide
+    out.loss_rolling_friction = e_rfric
+    out.loss_rolling_dashpot = e_rdash
+    out.kinetic_off_sheet = ke_off
+    out.x_off_sheet = x_off
+    out.z_off_sheet = z_off
+    out.n_flights_long = n_long
+    out.flight_long_length = long_length
+    out.n_grains_touched = n_touched
 
 
 @njit(cache=True, parallel=True)
-def run_many(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, results):
-    """Independent balls in parallel; each writes only its own record, so thread count cannot matter."""
+def run_many(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, results, n_grains):
+    """Independent balls in parallel; each writes only its own record, so thread count cannot matter.
+    n_grains: None (no energy ledger) or the bed's grain count (the ledger on)."""
     for b in prange(p0.shape[0]):
         samples = np.empty((0, 10))
         events = np.empty((0, 3))
         flights = np.empty((0, 3))
-        run_ball(p0[b], v0[b], w0[b], s, gx, gy, gz, gr, gid, cell_start, samples, events, flights,
-                 results, b)
+        if n_grains is None:
+            run_ball(p0[b], v0[b], w0[b], s, gx, gy, gz, gr, gid, cell_start, samples, events, flights,
+                     results, b, None)
+        else:
+            run_ball(p0[b], v0[b], w0[b], s, gx, gy, gz, gr, gid, cell_start, samples, events, flights,
+                     results, b, np.zeros(n_grains, dtype=np.bool_))

@@ -35,6 +35,8 @@ class Params:
     roll_spring: str = "ai2011"  # rolling stiffness k_r: "ai2011" (2.25 μ_r² lever² k_n, with the dashpot above)
                                  # or "epsd2" (LIGGGHTS: k_t lever², no dashpot); see contact.rolling_constants
     roll_stiffness: float = 1.0  # a factor on the convention's k_r (as LIGGGHTS epsd3's coefficient)
+    ledger: bool = False         # integrate the per-ball energy ledger and flight statistics (kernel.run_ball);
+                                 # off by default: it costs ~50% of a contact step (benchmarks/dem3d_speed.py)
 
     def __post_init__(self):
         def need(ok, field, what):
@@ -72,6 +74,7 @@ class Params:
         need(self.contact_law in CONTACT_LAWS, "contact_law", f"must be one of {', '.join(CONTACT_LAWS)}")
         need(isinstance(self.clip_normal, (bool, np.bool_)), "clip_normal", "must be a bool")
         need(isinstance(self.tangential_damping, (bool, np.bool_)), "tangential_damping", "must be a bool")
+        need(isinstance(self.ledger, (bool, np.bool_)), "ledger", "must be a bool")
 
     @property
     def time_step(self):
