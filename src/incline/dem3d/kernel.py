@@ -47,6 +47,9 @@ RESULT = np.dtype([
 ])
 
 MAXC = 16  # simultaneous contacts a ball can hold
+# the energy ledger's dissipative channels (kernel.run_ball)
+NORMAL_DASHPOT, TANGENTIAL_DASHPOT, SLIDING, ROLLING_FRICTION, ROLLING_DASHPOT = range(5)
+N_CHANNELS = 5
 LEVER_BALL, LEVER_REDUCED = 0, 1
 ST_TRAPPED, ST_ESCAPED, ST_TIMEOUT, ST_ERROR = 0, 1, 2, 3
 ERR_NONE, ERR_NAN, ERR_OVERLAP, ERR_LIST, ERR_CONTACTS = 0, 1, 2, 3, 4
@@ -150,8 +153,21 @@ def _sheet_contact(px, pz, top, R):
 
 
 @njit(cache=True, inline="always")
-def _power(fx, fy, fz, tx, ty, tz, vx, vy, vz, wx, wy, wz):
-    return fx * vx + fy * vy + fz * vz + tx * wx + ty * wy + tz * wz
+def _add(chan, c, fx, fy, fz, tx, ty, tz):
+    chan[c, 0] += fx
+    chan[c, 1] += fy
+    chan[c, 2] += fz
+    chan[c, 3] += tx
+    chan[c, 4] += ty
+    chan[c, 5] += tz
+
+
+@njit(cache=True, inline="always")
+def _charge(lost, chan, scale, vx, vy, vz, wx, wy, wz):
+    """Charge each channel scale times its power F·v + T·ω (its energy lost is minus its work)."""
+    for c in range(N_CHANNELS):
+        lost[c] -= scale * (chan[c, 0] * vx + chan[c, 1] * vy + chan[c, 2] * vz
+                            + chan[c, 3] * wx + chan[c, 4] * wy + chan[c, 5] * wz)
 
 
 @njit(cache=True, inline="always")
@@ -160,6 +176,37 @@ def _normal_energy(k, delta, law):
     if law == 0:
         return 0.5 * k * delta * delta
     return 0.4 * k * delta * delta * math.sqrt(delta)
+
+
+@njit(cache=True, inline="always")
+def _grain_contacts(px, py, pz, R, reduced, nl, lx, ly, lz, lr, lid, cnx, cny, cnz, cdl, cid, clv):
+    """The listed grains the ball overlaps, written into the contact arrays: their count (MAXC + 1 if
+    there are more than MAXC)."""
+    nn = 0
+    for q in range(nl):
+        ex = px - lx[q]
+        ey = py - ly[q]
+        ez = pz - lz[q]
+        lim = R + lr[q]
+        d2 = ex * ex + ey * ey + ez * ez
+        if d2 < lim * lim:
+            if nn >= MAXC:
+                return MAXC + 1
+            d = math.sqrt(d2)
+            if d > 0.0:
+                inv = 1.0 / d
+                cnx[nn] = ex * inv
+                cny[nn] = ey * inv
+                cnz[nn] = ez * inv
+            else:     # centres coincide: no normal, and an overlap the check below reports
+                cnx[nn] = 0.0
+                cny[nn] = 0.0
+                cnz[nn] = 1.0
+            cdl[nn] = lim - d
+            cid[nn] = lid[q]
+            clv[nn] = R * lr[q] / lim if reduced else R
+            nn += 1
+    return nn
 
 
 @njit(cache=True)
@@ -287,11 +334,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     dts = 0.0    # the springs do not grow in the evaluation at t = 0
     first = True
     # the ledger: energies charged to each channel (J), the springs' stored energy, flights
-    e_ndash = 0.0
-    e_tdash = 0.0
-    e_slide = 0.0
-    e_rfric = 0.0
-    e_rdash = 0.0
+    lost = np.zeros(N_CHANNELS)          # energy charged to each channel so far
+    chan = np.zeros((N_CHANNELS, 6))     # each channel's force and torque at the last evaluation
     stored = 0.0
     stored_start = 0.0
     ke_off = 0.5 * mass * (vx * vx + vy * vy + vz * vz) + 0.5 * inertia * (wx * wx + wy * wy + wz * wz)
@@ -302,12 +346,6 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     long_length = 0.0
     n_touched = 0
     last_half = False     # the run ended right after an evaluation's second half kick
-    # each channel's force and torque at the last evaluation
-    ndx = ndy = ndz = 0.0
-    tdfx = tdfy = tdfz = tdtx = tdty = tdtz = 0.0
-    slfx = slfy = slfz = sltx = slty = sltz = 0.0
-    rftx = rfty = rftz = 0.0
-    rdtx = rdty = rdtz = 0.0
 
     while status < 0:
         if not first:
@@ -385,32 +423,10 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
 
         # --- contacts at the new position, written out: a helper taking arrays, inlined by numba or
         # not, makes the step two to three times slower (measured with benchmarks/dem3d_speed.py)
-        nn = 0
-        too_many = False
-        for q in range(nl):
-            ex = px - lx[q]
-            ey = py - ly[q]
-            ez = pz - lz[q]
-            lim = R + lr[q]
-            d2 = ex * ex + ey * ey + ez * ez
-            if d2 < lim * lim:
-                if nn >= MAXC:
-                    too_many = True
-                    break
-                d = math.sqrt(d2)
-                if d > 0.0:
-                    inv = 1.0 / d
-                    cnx[nn] = ex * inv
-                    cny[nn] = ey * inv
-                    cnz[nn] = ez * inv
-                else:     # centres coincide: no normal, and an overlap the check below reports
-                    cnx[nn] = 0.0
-                    cny[nn] = 0.0
-                    cnz[nn] = 1.0
-                cdl[nn] = lim - d
-                cid[nn] = lid[q]
-                clv[nn] = R * lr[q] / lim if reduced else R
-                nn += 1
+        nn = _grain_contacts(px, py, pz, R, reduced, nl, lx, ly, lz, lr, lid, cnx, cny, cnz, cdl, cid, clv)
+        too_many = nn > MAXC
+        if too_many:
+            nn = MAXC
         if pz < R and nn < MAXC:  # the flat base
             cnx[nn] = 0.0
             cny[nn] = 0.0
@@ -450,11 +466,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
         rty = 0.0
         rtz = 0.0
         if touched is not None:
-            ndx = ndy = ndz = 0.0
-            tdfx = tdfy = tdfz = tdtx = tdty = tdtz = 0.0
-            slfx = slfy = slfz = sltx = slty = sltz = 0.0
-            rftx = rfty = rftz = 0.0
-            rdtx = rdty = rdtz = 0.0
+            chan[:, :] = 0.0
             stored = 0.0
             for q in range(n_old):
                 matched[q] = False
@@ -503,30 +515,19 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             tz += ctz
             if touched is not None:
                 fn = cfx * ncx + cfy * ncy + cfz * ncz
-                ndx += fnd * ncx
-                ndy += fnd * ncy
-                ndz += fnd * ncz
+                _add(chan, NORMAL_DASHPOT, fnd * ncx, fnd * ncy, fnd * ncz, 0.0, 0.0, 0.0)
                 ktc = kt if law == 0 else kt * math.sqrt(delta)    # the law's k_t (∝ √δ for hertz)
                 e_t = 0.5 * ktc * (xx * xx + xy * xy + xz * xz)
                 if slid:
-                    slfx += cfx - fn * ncx
-                    slfy += cfy - fn * ncy
-                    slfz += cfz - fn * ncz
-                    sltx += ctx
-                    slty += cty
-                    sltz += ctz
-                    e_slide += e_t_old - e_t
+                    _add(chan, SLIDING, cfx - fn * ncx, cfy - fn * ncy, cfz - fn * ncz, ctx, cty, ctz)
+                    lost[SLIDING] += e_t_old - e_t
                 else:
                     # the dashpot's part of F_t = -k_t ξ - η_t v_t
                     dfx = cfx - fn * ncx + ktc * xx
                     dfy = cfy - fn * ncy + ktc * xy
                     dfz = cfz - fn * ncz + ktc * xz
-                    tdfx += dfx
-                    tdfy += dfy
-                    tdfz += dfz
-                    tdtx += -R * (ncy * dfz - ncz * dfy)
-                    tdty += -R * (ncz * dfx - ncx * dfz)
-                    tdtz += -R * (ncx * dfy - ncy * dfx)
+                    _add(chan, TANGENTIAL_DASHPOT, dfx, dfy, dfz, -R * (ncy * dfz - ncz * dfy),
+                         -R * (ncz * dfx - ncx * dfz), -R * (ncx * dfy - ncy * dfx))
                 tab_xi[new, c, 6] = e_t
                 stored += _normal_energy(k, delta, law) + e_t
                 if is_new and pid >= 0 and not touched[pid]:
@@ -546,14 +547,10 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
                 if touched is not None:
                     e_r = 0.5 * (mx * mx + my * my + mz * mz) / krc if krc > 0.0 else 0.0
                     if at_cap:
-                        rftx += rmx
-                        rfty += rmy
-                        rftz += rmz
-                        e_rfric += e_r_old - e_r
+                        _add(chan, ROLLING_FRICTION, 0.0, 0.0, 0.0, rmx, rmy, rmz)
+                        lost[ROLLING_FRICTION] += e_r_old - e_r
                     else:
-                        rdtx += rmx - mx
-                        rdty += rmy - my
-                        rdtz += rmz - mz
+                        _add(chan, ROLLING_DASHPOT, 0.0, 0.0, 0.0, rmx - mx, rmy - my, rmz - mz)
                     tab_xi[new, c, 7] = e_r
                     stored += e_r
                 if hold_need > 0 and not mobilised:
@@ -586,8 +583,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             # a contact that ended takes its springs' stored energy with it
             for q in range(n_old):
                 if not matched[q]:
-                    e_slide += tab_xi[old, q, 6]
-                    e_rfric += tab_xi[old, q, 7]
+                    lost[SLIDING] += tab_xi[old, q, 6]
+                    lost[ROLLING_FRICTION] += tab_xi[old, q, 7]
         cur = new
         n_old = nn
         nc = nn
@@ -603,17 +600,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             if touched is not None:
                 # this evaluation acts over the first half kick only: dt/2 F·(v + dt/4 a)
                 stored_start = stored
-                qx = vx + 0.5 * hdt * ax
-                qy = vy + 0.5 * hdt * ay
-                qz = vz + 0.5 * hdt * az
-                qwx = wx + 0.5 * hdt * alx
-                qwy = wy + 0.5 * hdt * aly
-                qwz = wz + 0.5 * hdt * alz
-                e_ndash -= hdt * _power(ndx, ndy, ndz, 0.0, 0.0, 0.0, qx, qy, qz, qwx, qwy, qwz)
-                e_tdash -= hdt * _power(tdfx, tdfy, tdfz, tdtx, tdty, tdtz, qx, qy, qz, qwx, qwy, qwz)
-                e_slide -= hdt * _power(slfx, slfy, slfz, sltx, slty, sltz, qx, qy, qz, qwx, qwy, qwz)
-                e_rfric -= hdt * _power(0.0, 0.0, 0.0, rftx, rfty, rftz, qx, qy, qz, qwx, qwy, qwz)
-                e_rdash -= hdt * _power(0.0, 0.0, 0.0, rdtx, rdty, rdtz, qx, qy, qz, qwx, qwy, qwz)
+                _charge(lost, chan, hdt, vx + 0.5 * hdt * ax, vy + 0.5 * hdt * ay, vz + 0.5 * hdt * az,
+                        wx + 0.5 * hdt * alx, wy + 0.5 * hdt * aly, wz + 0.5 * hdt * alz)
             if every > 0 and samples.shape[0] > 0:
                 _record(samples, 0, 0.0, px, py, pz, vx, vy, vz, wx, wy, wz)
                 n_s = 1
@@ -627,11 +615,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
         wy = hwy + hdt * aly
         wz = hwz + hdt * alz
         if touched is not None:
-            e_ndash -= dt * _power(ndx, ndy, ndz, 0.0, 0.0, 0.0, vx, vy, vz, wx, wy, wz)
-            e_tdash -= dt * _power(tdfx, tdfy, tdfz, tdtx, tdty, tdtz, vx, vy, vz, wx, wy, wz)
-            e_slide -= dt * _power(slfx, slfy, slfz, sltx, slty, sltz, vx, vy, vz, wx, wy, wz)
-            e_rfric -= dt * _power(0.0, 0.0, 0.0, rftx, rfty, rftz, vx, vy, vz, wx, wy, wz)
-            e_rdash -= dt * _power(0.0, 0.0, 0.0, rdtx, rdty, rdtz, vx, vy, vz, wx, wy, wz)
+            _charge(lost, chan, dt, vx, vy, vz, wx, wy, wz)
             last_half = True
             if was_on_sheet and not on_sheet:
                 ke_off = 0.5 * mass * (vx * vx + vy * vy + vz * vz) + 0.5 * inertia * (wx * wx + wy * wy + wz * wz)
@@ -698,17 +682,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
 
     if touched is not None and last_half:
         # the last evaluation's second half kick only: take back dt/2 F·(v + dt/4 a)
-        qx = vx + 0.5 * hdt * ax
-        qy = vy + 0.5 * hdt * ay
-        qz = vz + 0.5 * hdt * az
-        qwx = wx + 0.5 * hdt * alx
-        qwy = wy + 0.5 * hdt * aly
-        qwz = wz + 0.5 * hdt * alz
-        e_ndash += hdt * _power(ndx, ndy, ndz, 0.0, 0.0, 0.0, qx, qy, qz, qwx, qwy, qwz)
-        e_tdash += hdt * _power(tdfx, tdfy, tdfz, tdtx, tdty, tdtz, qx, qy, qz, qwx, qwy, qwz)
-        e_slide += hdt * _power(slfx, slfy, slfz, sltx, slty, sltz, qx, qy, qz, qwx, qwy, qwz)
-        e_rfric += hdt * _power(0.0, 0.0, 0.0, rftx, rfty, rftz, qx, qy, qz, qwx, qwy, qwz)
-        e_rdash += hdt * _power(0.0, 0.0, 0.0, rdtx, rdty, rdtz, qx, qy, qz, qwx, qwy, qwz)
+        _charge(lost, chan, -hdt, vx + 0.5 * hdt * ax, vy + 0.5 * hdt * ay, vz + 0.5 * hdt * az,
+                wx + 0.5 * hdt * alx, wy + 0.5 * hdt * aly, wz + 0.5 * hdt * alz)
 
     out = results[b]
     out.status = status
@@ -739,11 +714,11 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     out.gravity_work = mass * (gxx * (px - p0[0]) + gyy * (py - p0[1]) + gzz * (pz - p0[2]))
     out.elastic_start = stored_start
     out.elastic_end = stored
-    out.loss_normal_dashpot = e_ndash
-    out.loss_tangential_dashpot = e_tdash
-    out.loss_sliding = e_slide
-    out.loss_rolling_friction = e_rfric
-    out.loss_rolling_dashpot = e_rdash
+    out.loss_normal_dashpot = lost[NORMAL_DASHPOT]
+    out.loss_tangential_dashpot = lost[TANGENTIAL_DASHPOT]
+    out.loss_sliding = lost[SLIDING]
+    out.loss_rolling_friction = lost[ROLLING_FRICTION]
+    out.loss_rolling_dashpot = lost[ROLLING_DASHPOT]
     out.kinetic_off_sheet = ke_off
     out.x_off_sheet = x_off
     out.z_off_sheet = z_off
