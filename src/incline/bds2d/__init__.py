@@ -33,7 +33,8 @@ when the normal force vanishes, it turns back where ψ̇ = 0, and at the arc's e
 
 Trapping. Energy only leaves at collisions, so a disk whose energy (kinetic plus g × height) is
 below both rims of the basin it is in can never leave it, and the valley's corner is the only rest
-point inside: it is trapped there, at once. The energy it would lose in the remaining, ever smaller
+point inside: it is trapped there, at once (at θ = 0 a disk at rest on a level flat, where every point is
+a rest point, stays where it is). The energy it would lose in the remaining, ever smaller
 bounces is booked as dissipated, and its stop_time is the time of that collision (a slight
 underestimate of the time to rest). A disk reaching the line's end (x = length) has escaped
 (censored); t_max and max_events end a run as a timeout. Dissipated energy (per unit mass) is
