@@ -114,6 +114,14 @@ campaigns:
     theta_deg: [2]
     Xi_cm: [0.5, 1, 2, 4.5, 7.5, 10.5, 13.5, 16.5, 18.5]
     n_balls: 50
+  energy_ledger:     # the energy ledger (beyond the paper): where a ball's energy goes, by channel, at 2 deg;
+    engine: dem3d    # its points are Fig. 8's, whose batches then carry the ledger for both
+    bed: sand
+    D_mm: [2, 3, 4.7, 6.3, 7.1, 10.3]
+    theta_deg: [2]
+    Xi_cm: [0.5, 4.5, 16.5]
+    n_balls: 50
+    ledger: true
   md_energy:         # Fig. 9
     engine: dem3d
     bed: md

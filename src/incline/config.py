@@ -1,7 +1,7 @@
 """The pipeline's config, read as plain dicts: checks the schema cannot express, and the grid.
 
-Public: ConfigError, check, fmt, bed_file, campaign_points, trace_points, batch_size, batch_count,
-bed_geometry, engine_settings.
+Public: ConfigError, check, fmt, bed_file, campaign_points, trace_points, wants_ledger, batch_size,
+batch_count, bed_geometry, engine_settings.
 Points are tuples of canonical strings (D in mm, θ in degrees, X_i in cm), exactly as they appear
 in result paths, so the Snakemake rules and the library agree on every file name.
 """
@@ -252,6 +252,13 @@ def campaign_points(config, name):
             for D in campaign["D_mm"]
             for theta in campaign["theta_deg"]
             for Xi in runups_cm(campaign, theta, g)]
+
+
+def wants_ledger(config, engine, bed, point):
+    """Whether a point's batches carry the energy ledger: when any campaign holding the point asks."""
+    return any(campaign.get("ledger", False) and (campaign["engine"], campaign["bed"]) == (engine, bed)
+               and tuple(point) in campaign_points(config, name)
+               for name, campaign in config["campaigns"].items())
 
 
 def batch_size(config, engine):

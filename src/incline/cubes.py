@@ -25,6 +25,13 @@ def assemble(batches, n_balls, attrs):
     short = [key for key, ds in points.items() if ds.sizes["ball"] < n_balls]
     if short:
         raise ValueError(f"points {short} have fewer than n_balls = {n_balls} balls in their batches")
+    # a variable only some points carry (the energy ledger) is NaN at the others
+    extra = {name: ds[name] for ds in points.values() for name in ds.data_vars}
+    for key, ds in points.items():
+        missing = [name for name in extra if name not in ds]
+        if missing:
+            points[key] = ds.assign({name: xr.full_like(ds["stop_distance"], np.nan).assign_attrs(extra[name].attrs)
+                                     for name in missing})
     cube = xr.combine_by_coords(
         [ds.assign_coords(ball=np.arange(n_balls, dtype=np.int32)) for ds in points.values()],
         combine_attrs="drop", join="outer", data_vars="all", fill_value={"status": np.int8(STATUS_FILL)},
@@ -35,6 +42,8 @@ def assemble(batches, n_balls, attrs):
     cube["n_balls"].attrs.update(units="1", long_name="number of simulated balls at the point")
     for name in ("D", "theta", "Xi", "V_i", *records.VARIABLES):
         cube[name].attrs.update(batches[0][name].attrs)
+    for name in set(extra) - set(records.VARIABLES) - {"status", "V_i"}:
+        cube[name].attrs.update(extra[name].attrs)
     cube["status"].attrs.update(records.STATUS_ATTRS)
     cube.attrs.update(attrs)
     return cube

@@ -46,6 +46,7 @@ def params(engine, settings):
             roll_damping=settings.get("roll_damping", dem3d.Params.roll_damping),
             roll_spring=settings.get("roll_spring", dem3d.Params.roll_spring),
             roll_stiffness=settings.get("roll_stiffness", dem3d.Params.roll_stiffness),
+            ledger=bool(settings.get("ledger", dem3d.Params.ledger)),
         )
     if engine == "bds2d":
         return bds2d.Params(e_n=settings["e_n"], mu=settings["mu"], g=settings.get("g_m_s2", constants.G),

@@ -19,7 +19,10 @@ rule simulate:
         engine=lambda w: w.engine,
         bed=lambda w: w.bed,
         point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "Xi_cm": w.Xi, "batch": int(w.batch)},
-        settings=lambda w: plain(grid.engine_settings(config, w.engine, w.bed)),
+        settings=lambda w: plain(
+            grid.engine_settings(config, w.engine, w.bed)
+            | {"ledger": grid.wants_ledger(config, w.engine, w.bed, (w.D, w.theta, w.Xi))}
+        ),
         batch_size=lambda w: grid.batch_size(config, w.engine),
         seed=config["seed"],
     script:

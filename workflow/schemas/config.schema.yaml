@@ -124,6 +124,9 @@ properties:
         Xi_cm: {$ref: "#/$defs/positive_list"}
         V_i_cm_s: {$ref: "#/$defs/positive_list"}
         n_balls: {type: integer, minimum: 1}
+        ledger: {type: boolean, default: false,
+                 description: "dem3d: each ball's energy ledger and flight statistics in its batch (slower contact steps);
+                   a batch shared with other campaigns carries it for them too"}
 
   traces:
     type: object
