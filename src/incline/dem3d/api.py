@@ -106,7 +106,7 @@ def _ledger(res, s, bed):
     out["energy_residual"] = (out["kinetic_start"] + out["elastic_start"] + out["gravity_work"] - out["kinetic_end"]
                               - out["elastic_end"] - sum(out[name] for name in LOSSES))
     path = res["x"] - res["x_off_sheet"]
-    spacing = flight_threshold(bed, s.R) if bed.sizes["grain"] else math.nan
+    spacing = flight_threshold(bed, s.R)
     with np.errstate(invalid="ignore", divide="ignore"):
         out["n_flights_long"] = res["n_flights_long"].astype(np.int32)
         out["flight_length_mean"] = np.where(res["n_flights_long"] > 0, res["flight_long_length"]
