@@ -73,7 +73,7 @@ properties:
           e_n: {type: number, exclusiveMinimum: 0, maximum: 1}
           mu: {type: number, minimum: 0}
           t_c_s: {$ref: "#/$defs/positive"}
-          dt_per_t_c: {type: number, exclusiveMinimum: 0, maximum: 0.02, description: "dt = t_c × this (≤ 1/50)"}
+          dt_per_t_c: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: "dt = t_c × this (≤ 1/20)"}
           contact_law: {enum: [linear, hertz]}
           clip_normal_force: {type: boolean}
           v_stop_cm_s: {$ref: "#/$defs/positive"}

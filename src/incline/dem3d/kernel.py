@@ -231,7 +231,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     its power there. Below its cap a spring stores ½ k x²; at the cap (Coulomb sliding, rolling
     friction) the whole force is the channel's, and the stored energy a spring loses to its cap, or
     when its contact ends, is charged to that channel too. What is left of the balance is the
-    integrator's error in the conservative springs (tests/physics/test_dem3d_ledger.py).
+    integrator's error in the conservative springs (tests/physics/test_dem3d_ledger.py), and for the
+    Hertz law what the tangential and rolling springs gain or lose as their stiffness follows √δ.
     """
     dt = s.dt
     hdt = 0.5 * dt

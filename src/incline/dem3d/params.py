@@ -16,7 +16,7 @@ class Params:
     e_n: float = 0.6             # normal restitution of a ball-grain impact
     mu: float = 0.13             # Coulomb friction coefficient
     t_c: float = 5.0e-5          # contact duration, s; the overlap at 0.5 m/s is v t_c/π ≈ 8 µm (< 1% of R = 1 mm)
-    dt: float | None = None      # time step, s; None → t_c/50, the coarsest allowed
+    dt: float | None = None      # time step, s; None → t_c/50; at most t_c/20
     g: float = constants.G       # gravity, m s-2
     density: float = constants.STEEL_DENSITY   # ball density, kg m-3
     v_stop: float = 1.0e-3       # a ball slower than this, m/s, ...
@@ -67,8 +67,8 @@ class Params:
         need(self.roll_stiffness > 0.0, "roll_stiffness", "must be > 0")
         if self.dt is not None:
             need(real("dt") and self.dt > 0.0, "dt", "must be a positive number or None")
-            need(self.dt <= self.t_c / 50.0 * (1.0 + 1e-9), "dt",
-                 f"must be <= t_c/50 = {self.t_c / 50.0:.6g} s")
+            need(self.dt <= self.t_c / 20.0 * (1.0 + 1e-9), "dt",
+                 f"must be <= t_c/20 = {self.t_c / 20.0:.6g} s (benchmarks/dem3d_convergence.py)")
         if self.plane_length is not None:
             need(real("plane_length") and self.plane_length > 0.0, "plane_length", "must be > 0 or None")
         need(self.contact_law in CONTACT_LAWS, "contact_law", f"must be one of {', '.join(CONTACT_LAWS)}")
