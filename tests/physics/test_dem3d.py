@@ -259,7 +259,7 @@ def test_run_batch_deterministic_in_fresh_processes(small_bed, tmp_path):
 # --- parameters -------------------------------------------------------------------------------------
 
 @pytest.mark.parametrize("field, value", [("e_n", 0.0), ("e_n", 1.2), ("mu", -0.1), ("t_c", 0.0),
-                                          ("dt", 2e-6), ("g", -1.0), ("contact_law", "spring"),
+                                          ("dt", 3e-6), ("g", -1.0), ("contact_law", "spring"),
                                           ("plane_length", -1.0), ("clip_normal", "yes")])
 def test_params_reject_bad_values_naming_the_field(field, value):
     with pytest.raises(ValueError, match=field):
