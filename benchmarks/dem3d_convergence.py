@@ -2,10 +2,10 @@
 
 Run:  python benchmarks/dem3d_convergence.py [--balls 200] [--theta 2.0] [--D 2e-3] [--Xi 0.002]
                                             [--radii-mm 0.20 0.25] [--jitter-mm 0] [--t-c 5e-5]
-                                            [--mu-roll 0] [--e-n 0.6] [--t-hold 0]
+                                            [--mu-roll 0] [--e-n 0.6] [--t-hold 0] [--dt-per-t-c 0.02]
 Three batches at one reference point on a sand bed (beds.generate: r 0.20–0.25 mm by default, fraction
-0.8, 0.3 m × 0.02 m, seed 1): the candidate t_c (dt = t_c/50), t_c halved (dt = t_c/50 with it), and dt
-halved (t_c kept). The largest t_c whose results cannot be told from t_c/2 at a campaign's ball count
+0.8, 0.3 m × 0.02 m, seed 1): the candidate t_c and dt = t_c × dt_per_t_c, t_c halved (dt following it),
+and dt halved (t_c kept). The largest t_c whose results cannot be told from t_c/2 at a campaign's ball count
 is the one to use: each halving of t_c doubles the steps per ball. Each batch draws its launch positions from its own seed, so the samples are
 independent, as the two-sample Kolmogorov–Smirnov and Anderson–Darling tests assume. Escaped balls
 are censored at the plane's end in every batch alike, which leaves both tests valid.
@@ -33,16 +33,20 @@ def main():
     ap.add_argument("--mu-roll", type=float, default=0.0)
     ap.add_argument("--e-n", type=float, default=0.6)
     ap.add_argument("--t-hold", type=float, default=0.0)
+    ap.add_argument("--dt-per-t-c", type=float, default=0.02)
     args = ap.parse_args()
     r_min, r_max = (r / 1000 for r in args.radii_mm)
     bed = beds.generate(0.3, 0.02, r_min, r_max, 0.8, 1, height_jitter=args.jitter_mm / 1000)
     V = launch.speed_from_runup(args.Xi, args.theta)
     physics = dict(t_max=20.0, mu_roll=args.mu_roll, e_n=args.e_n, t_hold=args.t_hold)
-    base = dem3d.Params(t_c=args.t_c, **physics)
+    f = args.dt_per_t_c
+    base = dem3d.Params(t_c=args.t_c, dt=args.t_c * f, **physics)
     variants = {
-        f"candidate (t_c={base.t_c:g}, dt=t_c/50)": base,
-        f"t_c halved ({base.t_c / 2:g}, dt=t_c/50)": dem3d.Params(t_c=base.t_c / 2, **physics),
-        f"dt halved (t_c={base.t_c:g}, dt=t_c/100)": dem3d.Params(t_c=base.t_c, dt=base.time_step / 2, **physics),
+        f"candidate (t_c={base.t_c:g}, dt=t_c/{1 / f:g})": base,
+        f"t_c halved ({base.t_c / 2:g}, dt=t_c/{1 / f:g})": dem3d.Params(t_c=base.t_c / 2, dt=base.t_c / 2 * f,
+                                                                     **physics),
+        f"dt halved (t_c={base.t_c:g}, dt=t_c/{2 / f:g})": dem3d.Params(t_c=base.t_c, dt=base.time_step / 2,
+                                                                     **physics),
     }
     print(f"# D={args.D * 1e3:g} mm, theta={args.theta:g} deg, X_i={args.Xi * 100:g} cm, "
           f"V_i={V * 100:.2f} cm/s, {args.balls} balls per batch, sand bed {bed.sizes['grain']} grains, "
