@@ -159,6 +159,7 @@ figures:   # options (e.g. bins) override the figure module's defaults
   fig11: {traces: md_runs}
   fig12: {traces: md_runs}
   table1: {campaign: speed_means}
+  energy_ledger: {campaign: energy_ledger}   # (beyond the paper) energy lost per cm by channel vs D; needs a ledger campaign
 
 # The calibration: `snakemake --cores 2 calibrate` (a separate target, not part of the default run) scores
 # every candidate below by one protocol and writes results/calibration/ (points.nc, loss.png, best.yaml).

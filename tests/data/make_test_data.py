@@ -8,8 +8,11 @@ scatter, plus a peak of order D, plus an exponential trapping length of rate α(
 sin θ) + exp(−a_B D³ sin²θ) cm⁻¹; balls beyond the plane's end escape (right-censored). The fits are
 incline.fit.fit_campaign's, so they follow docs/data_model.md; the bed patch is incline.beds.generate's
 and its diagnostics incline.bed_diagnostics.diagnose's. The traces are a toy trajectory (long jumps,
-then small bounces and rolling). Seeds are fixed, so the output is the same on every run for the same
-library code; after a change in incline.fit, rerun this and then the baselines command.
+then small bounces and rolling). The energy_ledger cube adds dem3d's energy ledger to a small run-up
+campaign: the balls' launch energy plus gravity's work shared among the dissipation channels in
+proportions that shift with D and V_i, a small residual, and flight statistics. Seeds are fixed, so
+the output is the same on every run for the same library code; after a change in incline.fit, rerun
+this and then the baselines command.
 """
 import math
 import sys
@@ -46,6 +49,13 @@ CAMPAIGNS = {
                       V_i=[5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0], n=60,
                       model=dict(K=1.5, V_l=0.07, a=3.0, V_min=0.01), theta_T=3.0),
 }
+
+
+# the energy ledger's cube (make_ledger_cube): a run-up campaign that carries dem3d's ledger
+LEDGER_CAMPAIGN = dict(engine="dem3d", bed="sand", D=[2.0, 3.0, 4.7, 6.3, 7.1, 10.3], theta=[2.0],
+                       Xi=[0.5, 4.5, 16.5], n=8)
+LEDGER_LOSSES = ("loss_normal_dashpot", "loss_tangential_dashpot", "loss_sliding", "loss_rolling_friction",
+                 "loss_rolling_dashpot")
 
 
 # ---------------------------------------------------------------- synthetic physics
@@ -130,6 +140,46 @@ def make_cube(name, spec, rng):
     ds.attrs.update(campaign=name, engine=spec["engine"], bed=spec["bed"], plane_length=PLANE_LENGTH,
                     Conventions="CF-1.11", source="tests/data/make_test_data.py (synthetic)")
     return ds
+
+
+def make_ledger_cube(rng):
+    """The ledger campaign's cube: make_cube's balls, each with a closed energy balance. The dissipated
+    energy (launch kinetic energy, spin included, plus gravity's work over L) goes to the channels in
+    shares that move from impacts to rolling friction as D grows and V_i falls; 0.3 % is left over as
+    the residual (2 % at one point); the faster balls fly more of their path."""
+    from incline.constants import STEEL_DENSITY, G
+
+    cube = make_cube("energy_ledger", LEDGER_CAMPAIGN, rng)
+    D = cube["D"].values[:, None, None, None]
+    theta = np.radians(cube["theta"].values)[None, :, None, None]
+    V = cube["V_i"].values[..., None]
+    L = cube["stop_distance"].values
+    mass = STEEL_DENSITY * np.pi * D**3 / 6
+    kinetic = 0.7 * mass * V**2
+    gravity = mass * G * np.sin(theta) * L
+    kept = np.full(L.shape, 0.997)
+    kept[-1, :, 0] = 0.98   # one point whose balance misses by 2 %, so the figure marks its residual
+    impacts = np.clip(0.75 + 0.3 * V - 30.0 * D, 0.1, 0.9)
+    rolling = 1 - impacts
+    shares = {"loss_normal_dashpot": impacts * 0.98, "loss_tangential_dashpot": impacts * 0.012,
+              "loss_sliding": impacts * 0.008, "loss_rolling_friction": rolling * 0.6,
+              "loss_rolling_dashpot": rolling * 0.4}
+    lost = kinetic + gravity
+    data = {name: lost * share * kept for name, share in shares.items()}
+    data.update(kinetic_start=kinetic * np.ones_like(L), kinetic_end=np.zeros_like(L), gravity_work=gravity,
+                elastic_start=np.zeros_like(L), elastic_end=np.zeros_like(L))
+    data["energy_residual"] = (data["kinetic_start"] + data["gravity_work"]
+                               - sum(data[name] for name in LEDGER_LOSSES))
+    flown = np.clip(1.2 * V + 0.05 + 0.01 * rng.standard_normal(L.shape), 0.0, 0.95)
+    data["flight_share"] = flown
+    data["n_flights_long"] = np.round(flown * L / (2.0 * MM))
+    data["grains_touched_per_length"] = (1 - 0.7 * flown) * 2500.0
+    units = {name: "J" for name in data} | {"flight_share": "1", "n_flights_long": "1",
+                                            "grains_touched_per_length": "m-1"}
+    real = np.isfinite(L)
+    for name, value in data.items():
+        cube[name] = (cube["stop_distance"].dims, np.where(real, value, np.nan), {"units": units[name]})
+    return cube
 
 
 FIT_SETTINGS = {"n_boot": 200, "seed": 7}
@@ -247,6 +297,8 @@ def main(out=Path("tests/data")):
         cube = make_cube(name, spec, rng)
         write(cube, out / "cubes" / f"{name}.nc")
         write(fit_cube(xr.open_dataset(out / "cubes" / f"{name}.nc").load()), out / "fits" / f"{name}.nc")
+    rng = np.random.default_rng(np.random.SeedSequence(SEED, spawn_key=(200,)))
+    write(make_ledger_cube(rng), out / "cubes" / "energy_ledger.nc")
     rng = np.random.default_rng(np.random.SeedSequence(SEED, spawn_key=(100,)))
     for V0 in (0.20, 0.30, 0.40):
         write(make_trace(rng, V0), out / "traces" / f"trace_Vi{V0 * 100:.0f}.nc")

@@ -69,7 +69,7 @@ AXIS_UNITS = {
     "fig04": ("θ (degree)", "(cm)"), "fig05": ("θ (degree)", "(cm)"), "fig06": ("L (cm)", "balls"),
     "fig07": ("X_i$ (cm)", "(cm)"), "fig08": ("V_i$ (cm/s)", "(cm)"), "fig09": ("(µJ)", "(cm)"),
     "fig10": ("", "Δx (mm)"), "fig11": ("t (s)", "(cm)"), "fig12": ("t (s)", "(cm/s)"),
-    "regime_map": ("D (mm)", "θ (degree)"), "bed": ("(mm)", "(mm)"),
+    "regime_map": ("D (mm)", "θ (degree)"), "energy_ledger": ("D (mm)", "(J/cm)"), "bed": ("(mm)", "(mm)"),
 }
 
 
@@ -199,6 +199,8 @@ def test_plot_survives_degenerate_fits(fig_id, everywhere):
     kind = baselines.CASES[fig_id][0]
     if kind == "campaign":
         args = (args[0], _degrade(args[1], everywhere))
+    elif kind == "cube":
+        args = (_degrade(args[0], everywhere),)
     elif kind == "fits":
         args = ({name: _degrade(fit, everywhere) for name, fit in args[0].items()},)
     elif kind == "traces":
@@ -217,8 +219,8 @@ def test_plot_survives_degenerate_fits(fig_id, everywhere):
 
 
 def test_registry_names_every_output():
-    """FIGURES holds the fourteen ids the workflow builds; each has a plot(), test data and a caption."""
-    assert list(figures.FIGURES) == PAPER_IDS + ["regime_map", "bed"]
+    """FIGURES holds the fifteen ids the workflow builds; each has a plot(), test data and a caption."""
+    assert list(figures.FIGURES) == PAPER_IDS + ["regime_map", "energy_ledger", "bed"]
     assert figures.FIGURES["fig02"] == figures.FIGURES["fig03"] == "alpha_vs_theta"
     for fig_id in figures.FIGURES:
         assert callable(figures.plot_function(fig_id))

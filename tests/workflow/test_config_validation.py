@@ -72,9 +72,9 @@ def test_default_config_plans_every_stage(workflow_copy):
     config = read_config(workflow_copy)
     jobs = planned(workflow_copy)
     rules = {rule for rule, _ in jobs}
-    paper_figures = {f"figure_{fig}" for fig in config["figures"] if fig != "table1"}
+    paper_figures = {f"figure_{fig}" for fig in config["figures"] if fig not in ("table1", "energy_ledger")}
     assert rules == {"code_stamp", "bed", "bed_figure", "simulate", "trace", "cube", "fit", "regime_map",
-                     "table1", "scorecard"} | paper_figures
+                     "table1", "energy_ledger", "scorecard"} | paper_figures
     assert {out for rule, out in jobs if rule == "cube"} == {f"results/cubes/{c}.nc" for c in config["campaigns"]}
 
 

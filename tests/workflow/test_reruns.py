@@ -38,6 +38,8 @@ def downstream(config, campaigns, traces=False):
         if options.get("campaign") in campaigns or (traces and "traces" in options):
             if fig == "table1":
                 jobs.add(("table1", "results/tables/table1.csv"))
+            elif fig == "energy_ledger":
+                jobs.add(("energy_ledger", "results/figures/energy_ledger.png"))
             else:
                 jobs.add((f"figure_{fig}", f"results/figures/{fig}_{FIGURES[fig]}.png"))
             scored |= fig in {f"fig{n:02d}" for n in range(1, 10)} or traces
@@ -213,7 +215,7 @@ def test_report_holds_every_figure_table_and_scorecard(tree):
     config = read_config(tree)
     from incline.figures import FIGURES
     for fig in config["figures"]:
-        name = "table1.csv" if fig == "table1" else f"{fig}_{FIGURES[fig]}.png"
+        name = {"table1": "table1.csv", "energy_ledger": "energy_ledger.png"}.get(fig, f"{fig}_{FIGURES[fig]}.png")
         assert name in report, name
     for name in ("scorecard.md", "regime_map.png", "bed_sand.png"):
         assert name in report, name

@@ -1,5 +1,7 @@
-# One figure per paper figure, plus the regime map and each bed's diagnostics.
+# One figure per paper figure, plus the regime map, the energy ledger and each bed's diagnostics.
 from incline.figures import FIGURES
+
+EXTRA_FIGURES = ("table1", "energy_ledger")  # config figures entries with rules of their own
 
 
 def figure_files(stem):
@@ -7,10 +9,11 @@ def figure_files(stem):
 
 
 def figure_targets():
-    paper = [p for fig in config["figures"] if fig != "table1" for p in figure_files(f"{fig}_{FIGURES[fig]}")]
+    paper = [p for fig in config["figures"] if fig not in EXTRA_FIGURES for p in figure_files(f"{fig}_{FIGURES[fig]}")]
     tables = ["results/tables/table1.csv"] if "table1" in config["figures"] else []
+    ledger = figure_files("energy_ledger") if "energy_ledger" in config["figures"] else []
     beds = [p for bed in config["beds"] for p in figure_files(f"bed_{bed}")]
-    return paper + tables + beds + figure_files("regime_map") + ["results/scorecard.md"]
+    return paper + tables + ledger + beds + figure_files("regime_map") + ["results/scorecard.md"]
 
 
 def figure_inputs(fig):
@@ -23,7 +26,7 @@ def figure_inputs(fig):
 
 
 # One rule per paper figure, so each output carries its own report caption (captions take no wildcards).
-for fig in (f for f in config["figures"] if f != "table1"):
+for fig in (f for f in config["figures"] if f not in EXTRA_FIGURES):
     stem = f"{fig}_{FIGURES[fig]}"
 
     rule:
@@ -66,6 +69,27 @@ rule regime_map:
         campaigns=list(config["campaigns"]),
     script:
         "../scripts/regime_map.py"
+
+
+rule energy_ledger:
+    input:
+        cube=lambda w: f"results/cubes/{figure_campaign('energy_ledger')}.nc",
+        paper=PAPER_VALUES,
+        code=code("stages.energy_ledger"),
+    output:
+        png=report("results/figures/energy_ledger.png", caption="../report/energy_ledger.rst", category="Extra figures"),
+        pdf="results/figures/energy_ledger.pdf",
+    log:
+        "logs/figure/energy_ledger.log",
+    benchmark:
+        "benchmarks/out/figure/energy_ledger.tsv"
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        options={k: plain(v) for k, v in config["figures"].get("energy_ledger", {}).items() if k != "campaign"},
+    script:
+        "../scripts/energy_ledger.py"
 
 
 rule bed_figure:

@@ -158,7 +158,7 @@ properties:
   figures:
     type: object
     propertyNames:
-      enum: [fig01, fig02, fig03, fig04, fig05, fig06, fig07, fig08, fig09, fig10, fig11, fig12, table1]
+      enum: [fig01, fig02, fig03, fig04, fig05, fig06, fig07, fig08, fig09, fig10, fig11, fig12, table1, energy_ledger]
     additionalProperties:
       type: object
       additionalProperties: false

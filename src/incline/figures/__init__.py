@@ -1,4 +1,4 @@
-"""The paper's figures (and two it lacks), one module per figure, each with one plot(...) -> Figure.
+"""The paper's figures (and three it lacks), one module per figure, each with one plot(...) -> Figure.
 
 Public: FIGURES (figure id -> module name), plot_function(fig_id), style(), save(fig, png, pdf).
 A plot function takes the datasets (cube, fit, traces, bed) and plain options, reads no files,
@@ -32,6 +32,7 @@ FIGURES = {
     "fig11": "distance_vs_time",
     "fig12": "velocity_vs_time",
     "regime_map": "regime_map",
+    "energy_ledger": "energy_ledger",
     "bed": "bed_diagnostics",
 }
 

@@ -20,7 +20,10 @@ from incline.figures import FIGURES, plot_function, save  # noqa: E402
 TRACES = ["trace_Vi20", "trace_Vi30", "trace_Vi40"]
 REGIME_CAMPAIGNS = ["alpha", "alpha_bds2d", "median", "two_speeds", "runup", "speeds", "md_energy"]
 
-# figure id -> (kind, campaign or files, options), kind: "campaign", "traces", "fits" or "bed"
+# Table I's K (m s-2) by D (mm), as the energy_ledger stage reads it from config/paper_values.yaml
+PAPER_K = {2.0: 4.9, 3.0: 2.6, 4.7: 1.2, 6.3: 0.8, 7.1: 0.7, 10.3: 0.5}
+
+# figure id -> (kind, campaign or files, options), kind: "campaign", "cube", "traces", "fits" or "bed"
 CASES = {
     "fig01": ("campaign", "histograms", {}),
     "fig02": ("campaign", "alpha", {}),
@@ -35,6 +38,7 @@ CASES = {
     "fig11": ("traces", TRACES, {}),
     "fig12": ("traces", TRACES, {}),
     "regime_map": ("fits", REGIME_CAMPAIGNS, {}),
+    "energy_ledger": ("cube", "energy_ledger", {"paper_K": PAPER_K, "paper_theta": 2.0}),
     "bed": ("bed", "sand_patch", {}),
 }
 
@@ -46,6 +50,8 @@ def inputs(fig_id, data_dir):
     if kind == "campaign":
         args = (xr.load_dataset(data_dir / "cubes" / f"{source}.nc"),
                 xr.load_dataset(data_dir / "fits" / f"{source}.nc"))
+    elif kind == "cube":
+        args = (xr.load_dataset(data_dir / "cubes" / f"{source}.nc"),)
     elif kind == "traces":
         args = ([xr.load_dataset(data_dir / "traces" / f"{name}.nc") for name in source],)
     elif kind == "fits":
