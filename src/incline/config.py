@@ -193,8 +193,9 @@ def _check_dem3d_ball(settings, key, bed_name, bed, D_list):
             math.pi ** 2 + math.log(settings["e_n"]) ** 2)
         D = min(D_list)
         if sag_mm >= _MAX_OVERLAP * D / 2:
-            raise ConfigError(f"t_c_s = {settings['t_c_s']} (engines.dem3d or beds.{bed_name}.contact) is too soft"
-                              f" for {key}.D_mm = {D}"
+            source = (f"beds.{bed_name}.contact.t_c_s" if "t_c_s" in bed.get("contact", {})
+                      else "engines.dem3d.t_c_s")
+            raise ConfigError(f"{source} = {settings['t_c_s']} is too soft for {key}.D_mm = {D}"
                               f" (e_n = {settings['e_n']} on beds.{bed_name}):"
                               f" a ball at rest sinks {sag_mm:.3g} mm, beyond the kernel's overlap limit of"
                               f" {_MAX_OVERLAP:g} R = {_MAX_OVERLAP * D / 2:.3g} mm (shorten t_c_s)")
