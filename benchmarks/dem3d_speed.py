@@ -20,6 +20,7 @@ Cases
 """
 import argparse
 import math
+import platform
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -29,7 +30,7 @@ import numpy as np
 import yaml
 from numba import njit
 
-from incline import beds, dem3d, engines, launch
+from incline import beds, dem3d, engines, launch, provenance
 from incline import config as grid
 from incline.dem3d import contact
 
@@ -217,7 +218,8 @@ def main():
     numba.set_num_threads(1)
     R = 1e-3
     P = dem3d.Params()
-    print(f"# dem3d speed, one thread, CPU time best of {args.repeat}; dt = {P.time_step:g} s")
+    print(f"# dem3d speed on {provenance.cpu_model()} ({platform.machine()}), numba {numba.__version__},"
+          f" numpy {np.__version__}; one thread, CPU time best of {args.repeat}; dt = {P.time_step:g} s")
 
     ref, proj = contact_floor(P, R, args.repeat)
     print(f"contact evaluation, reference (minimal, inlined): {ref:7.1f} ns")
@@ -245,6 +247,16 @@ def main():
     floor3, per = step_floor(P, R, 1.0, grains, (0.005, 0.005, 0.5e-3 + h, 0.0), args.repeat)
     print(f"  reference step, same pocket ({per:.2f} contacts): {floor3:7.1f} ns/step   "
           f"(project {three / floor3:.2f} x reference step)")
+    # the energy ledger (Params.ledger) is compiled apart: its cost, on the same two motions
+    ledger = replace(P, ledger=True)
+    for label, bed, pos, steps_off in (("rolling on the base (1 contact) ", empty, [0.01, 0.01, R - 1e-9], one),
+                                       ("resting in a pocket (3 contacts)", pb, [0.005, 0.005, 0.5e-3 + h], three)):
+        run = lambda: dem3d.trace(bed, 2 * R, 2.0 if bed is empty else 1.0, pos, [0, 0, 0], [0, 0, 0], ledger,
+                                  t_max=1.0, sample_dt=1.0, stop_rule=False)
+        run()
+        t, ds = best(run, args.repeat)
+        on = t / ds.attrs['n_contact_steps'] * 1e9
+        print(f"  with the energy ledger, {label}: {on:7.1f} ns/step   (+{on / steps_off - 1:.0%})")
 
     t0 = time.process_time()
     sand = beds.generate(args.length, 0.02, 0.20e-3, 0.25e-3, 0.8, 1)
