@@ -5,18 +5,17 @@ inputs: points; outputs: points, loss, best; params: calibration (the config's c
 """
 import datetime
 
-import xarray as xr
-
 from incline import figures, output, provenance
 from incline.calibration import stage as calibration
 from incline.figures import calibration_loss
+from incline.inputs import load_netcdf
 from incline.stages._job import paths, stage
 
 
 @stage
 def run(inputs, outputs, params, log):
     settings = params["calibration"]
-    points = calibration.gather([xr.load_dataset(path) for path in paths(inputs["points"])])
+    points = calibration.gather([load_netcdf(path, "calibration point") for path in paths(inputs["points"])])
     point_hashes = sorted(str(h) for h in points["config_hash"].values)
     points.attrs.update(provenance.attrs({"calibration": settings, "points": point_hashes}))
     output.write_netcdf(points, outputs["points"],

@@ -6,11 +6,11 @@ incline.figures.energy_ledger.plot).
 """
 from pathlib import Path
 
-import xarray as xr
 import yaml
 
 from incline import figures
 from incline.figures import energy_ledger
+from incline.inputs import load_netcdf
 from incline.stages._job import stage
 
 
@@ -18,6 +18,6 @@ from incline.stages._job import stage
 def run(inputs, outputs, params, log):
     table1 = yaml.safe_load(Path(inputs["paper"]).read_text())["table1"]
     paper_K = {float(row["D_mm"]): float(row["K_m_s2"]) for row in table1["rows"]}
-    figure = energy_ledger.plot(xr.load_dataset(inputs["cube"]), paper_K=paper_K,
+    figure = energy_ledger.plot(load_netcdf(inputs["cube"], "cube"), paper_K=paper_K,
                                 paper_theta=float(table1["theta_deg"]), **params["options"])
     figures.save(figure, outputs["png"], outputs["pdf"])

@@ -3,9 +3,9 @@
 inputs: cube and fit, or traces; outputs: png, pdf; params: fig (its id), options (plain keywords
 of its plot function). The plot module is picked by id at run time, so the rule names it as a code root.
 """
-import xarray as xr
 
 from incline import figures
+from incline.inputs import load_netcdf
 from incline.stages._job import paths, stage
 
 
@@ -13,7 +13,7 @@ from incline.stages._job import paths, stage
 def run(inputs, outputs, params, log):
     plot = figures.plot_function(params["fig"])
     if "traces" in inputs:
-        figure = plot([xr.load_dataset(path) for path in paths(inputs["traces"])], **params["options"])
+        figure = plot([load_netcdf(path, "trace") for path in paths(inputs["traces"])], **params["options"])
     else:
-        figure = plot(xr.load_dataset(inputs["cube"]), xr.load_dataset(inputs["fit"]), **params["options"])
+        figure = plot(load_netcdf(inputs["cube"], "cube"), load_netcdf(inputs["fit"], "fit"), **params["options"])
     figures.save(figure, outputs["png"], outputs["pdf"])

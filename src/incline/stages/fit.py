@@ -2,16 +2,16 @@
 
 inputs: cube; outputs: fit; params: fit (the config's fit section).
 """
-import xarray as xr
 
 from incline import fit, output, provenance
+from incline.inputs import load_netcdf
 from incline.stages._job import stage
 from incline.units import si
 
 
 @stage
 def run(inputs, outputs, params, log):
-    cube = xr.load_dataset(inputs["cube"])
+    cube = load_netcdf(inputs["cube"], "cube")
     result = fit.fit_campaign(cube, si(params["fit"]))
     result.attrs.update(provenance.attrs(params["fit"], campaign=cube.attrs.get("campaign", "")))
     output.write_netcdf(result, outputs["fit"])

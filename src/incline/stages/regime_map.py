@@ -2,15 +2,15 @@
 
 inputs: fits (one per campaign); outputs: png, pdf; params: campaigns (their names, in the order of fits).
 """
-import xarray as xr
 
 from incline import figures
 from incline.figures import regime_map
+from incline.inputs import load_netcdf
 from incline.stages._job import paths, stage
 
 
 @stage
 def run(inputs, outputs, params, log):
     named = zip(params["campaigns"], paths(inputs["fits"]), strict=True)
-    fits = {name: xr.load_dataset(path) for name, path in named}
+    fits = {name: load_netcdf(path, "fit") for name, path in named}
     figures.save(regime_map.plot(fits), outputs["png"], outputs["pdf"])

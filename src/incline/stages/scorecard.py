@@ -6,18 +6,18 @@ params: fits (figure id -> the fit file behind it), setup (the config slice the 
 import json
 from pathlib import Path
 
-import xarray as xr
 import yaml
 
 from incline import output, scorecard
+from incline.inputs import load_netcdf
 from incline.stages._job import paths, stage
 
 
 @stage
 def run(inputs, outputs, params, log):
     paper = yaml.safe_load(Path(inputs["paper"]).read_text())
-    fits = {fig: xr.load_dataset(path) for fig, path in params["fits"].items()}
-    traces = [xr.load_dataset(path) for path in paths(inputs.get("traces", []))]
+    fits = {fig: load_netcdf(path, "fit") for fig, path in params["fits"].items()}
+    traces = [load_netcdf(path, "trace") for path in paths(inputs.get("traces", []))]
     markdown, record = scorecard.build(fits, traces, paper, params.get("setup"))
     output.write_text(outputs["md"], markdown)
     output.write_text(outputs["json"], json.dumps(record, indent=2, sort_keys=True, default=float) + "\n")

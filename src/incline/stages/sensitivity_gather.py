@@ -3,12 +3,12 @@
 inputs: points, paper (config/paper_values.yaml); outputs: jacobian, heatmap, summary;
 params: sensitivity (calibration.sensitivity.gather_settings).
 """
-import xarray as xr
 import yaml
 
 from incline import figures, output, provenance
 from incline.calibration import sensitivity
 from incline.figures import sensitivity_map
+from incline.inputs import load_netcdf
 from incline.stages._job import paths, stage
 
 
@@ -17,7 +17,7 @@ def run(inputs, outputs, params, log):
     settings = params["sensitivity"]
     stored = {}
     for path in paths(inputs["points"]):
-        ds = xr.load_dataset(path)
+        ds = load_netcdf(path, "sensitivity point")
         stored[ds.attrs["point"]] = ds
     paper_values = yaml.safe_load(open(inputs["paper"]).read())
     jacobian = sensitivity.jacobian_dataset(stored, settings, paper_values)
