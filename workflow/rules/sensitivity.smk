@@ -4,6 +4,9 @@
 from incline.calibration import sensitivity as sensitivity_map
 
 SENSITIVITY = sensitivity_map.points(config) if "sensitivity" in config else {}
+# where the map goes: an overlay (config/screening.yaml) can send a second map elsewhere
+SENSITIVITY_DIR = config.get("sensitivity", {}).get("output_dir", "results/sensitivity")
+SENSITIVITY_NAME = SENSITIVITY_DIR.rstrip("/").split("/")[-1]
 
 
 def sensitivity_candidate(w):
@@ -13,7 +16,7 @@ def sensitivity_candidate(w):
 
 
 def sensitivity_bed_path(candidate):
-    return f"results/sensitivity/beds/{calibration_candidates.bed_id(config, candidate)}.nc"
+    return f"{SENSITIVITY_DIR}/beds/{calibration_candidates.bed_id(config, candidate)}.nc"
 
 
 def sensitivity_bed_settings(w):
@@ -26,18 +29,18 @@ def sensitivity_bed_settings(w):
 def sensitivity_points(w):
     if not SENSITIVITY:
         raise WorkflowError("`sensitivity` needs a `sensitivity` section in the config (see docs/sensitivity.md)")
-    return [f"results/sensitivity/points/{name}.nc" for name in SENSITIVITY]
+    return [f"{SENSITIVITY_DIR}/points/{name}.nc" for name in SENSITIVITY]
 
 
 rule sensitivity_bed:
     input:
         code=code("stages.bed"),
     output:
-        bed="results/sensitivity/beds/{sensbed}.nc",
+        bed=f"{SENSITIVITY_DIR}/beds/{{sensbed}}.nc",
     log:
-        "logs/sensitivity/bed_{sensbed}.log",
+        f"logs/{SENSITIVITY_NAME}/bed_{{sensbed}}.log",
     benchmark:
-        "benchmarks/out/sensitivity/bed_{sensbed}.tsv"
+        f"benchmarks/out/{SENSITIVITY_NAME}/bed_{{sensbed}}.tsv"
     wildcard_constraints:
         sensbed="[A-Za-z][A-Za-z0-9_]*",
     threads: 1
@@ -56,11 +59,11 @@ rule sensitivity_point:
         bed=lambda w: sensitivity_bed_path(sensitivity_candidate(w)),
         code=code("stages.sensitivity_point", "dem3d"),
     output:
-        point="results/sensitivity/points/{point}.nc",
+        point=f"{SENSITIVITY_DIR}/points/{{point}}.nc",
     log:
-        "logs/sensitivity/{point}.log",
+        f"logs/{SENSITIVITY_NAME}/{{point}}.log",
     benchmark:
-        "benchmarks/out/sensitivity/{point}.tsv"
+        f"benchmarks/out/{SENSITIVITY_NAME}/{{point}}.tsv"
     wildcard_constraints:
         point=r"[A-Za-z][A-Za-z0-9_]*",
     threads: 1
@@ -79,11 +82,11 @@ rule sensitivity_gather:
         paper=PAPER_VALUES,
         code=code("stages.sensitivity_gather"),
     output:
-        jacobian="results/sensitivity/jacobian.nc",
-        heatmap="results/sensitivity/heatmap.png",
-        summary="results/sensitivity/summary.md",
+        jacobian=f"{SENSITIVITY_DIR}/jacobian.nc",
+        heatmap=f"{SENSITIVITY_DIR}/heatmap.png",
+        summary=f"{SENSITIVITY_DIR}/summary.md",
     log:
-        "logs/sensitivity/gather.log",
+        f"logs/{SENSITIVITY_NAME}/gather.log",
     threads: 1
     resources:
         mem_mb=2000,

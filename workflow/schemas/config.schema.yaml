@@ -275,6 +275,8 @@ properties:
     required: [bed, seed, parameters, metrics]
     properties:
       bed: {type: string, description: "the bed every condition runs on; the parameters edit it or dem3d"}
+      output_dir: {type: string, pattern: "^results/[A-Za-z0-9_/]+$", default: results/sensitivity,
+                   description: "where the map's points, jacobian.nc, heatmap and summary go"}
       seed: {type: integer, minimum: 0, description: "the balls' draws, the same at every point (CRN)"}
       n_boot: {type: integer, minimum: 0, default: 50, description: "bootstrap replicates of alpha per condition (theta_T's CI in the point files)"}
       n_resample: {type: integer, minimum: 0, default: 200,
