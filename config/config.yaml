@@ -194,6 +194,24 @@ calibration:
         beds.sand.contact.roll_lever: [reduced]
         beds.sand.contact.mu_roll: [0.72, 0.84, 0.96]
         beds.sand.contact.e_n: [0.6]
+  gauss_newton:          # the continuous search (issue 19): one Gauss-Newton step on the sensitivity map's Jacobian,
+                         # `snakemake --cores 2 calibrate_gauss_newton` -> results/calibration/gauss_newton.yaml.
+                         # Fixed before the step was computed (2026-12-17): wave 2's three targets, the 10.3 mm
+                         # ball moving at 2.75 deg, and two rows the map shows the parameters can reach. K(3 mm)
+                         # is not a target: no parameter of the map moves it by more than 0.22 tolerance per step.
+    map: results/sensitivity/jacobian.nc
+    targets:             # scorecard row: target, sigma (log: scored on ln, sigma a factor)
+      fig02.theta_T.D2: {target: 4.6, sigma: 0.3}
+      fig04.theta_AB.D10.3: {target: 2.5, sigma: 0.25}
+      table1.K.D10.3: {target: 0.5, sigma: 1.5, log: true}
+      fig04.moving.D10.3.theta2.75: {target: 0.0, sigma: 0.05}
+      fig04.theta_AB.D3: {target: 4.4, sigma: 0.5}
+      fig01.alpha.theta5: {target: 0.5, sigma: 0.15}
+    parameters:          # the map's parameters, with bounds on the step in map steps
+      mu_roll: [-2, 2]
+      holes: [0, 3]
+      radius_spread: [-1, 3]
+      height_jitter: [0, 2]
   metrics:               # the loss: sum of ((ours - target)/sigma)^2 over these three targets only
     theta_T:             # theta_T(2 mm): zero of alpha = b - a' sin(theta), alpha by censored MLE (as Fig. 2's fit)
       target_deg: 4.6

@@ -96,3 +96,23 @@ rule calibration_gather:
 rule calibrate:
     input:
         rules.calibration_gather.output,
+
+
+rule calibrate_gauss_newton:
+    input:
+        jacobian=config.get("calibration", {}).get("gauss_newton", {}).get("map", "results/sensitivity/jacobian.nc"),
+        code=code("stages.calibration_step"),
+    output:
+        step="results/calibration/gauss_newton.yaml",
+    log:
+        "logs/calibration/gauss_newton.log",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        protocol=plain(config.get("calibration", {}).get("gauss_newton", {})),
+        parameters=plain(config.get("sensitivity", {}).get("parameters", {})),
+        bed=config.get("sensitivity", {}).get("bed", ""),
+    script:
+        "../scripts/calibration_step.py"

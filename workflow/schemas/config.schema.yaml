@@ -179,6 +179,33 @@ properties:
       seed: {type: integer, minimum: 0, description: "the balls' draws, the same for every candidate"}
       n_boot: {type: integer, minimum: 0, default: 100, description: "bootstrap replicates of alpha (CI of theta_T)"}
       missing_penalty: {$ref: "#/$defs/positive", description: "loss term of a metric that cannot be measured"}
+      gauss_newton:
+        type: object
+        additionalProperties: false
+        required: [map, targets, parameters]
+        description: "one Gauss-Newton step on the sensitivity map (incline.calibration.gauss_newton)"
+        properties:
+          map: {type: string}
+          targets:
+            type: object
+            minProperties: 1
+            additionalProperties:
+              type: object
+              additionalProperties: false
+              required: [target, sigma]
+              properties:
+                target: {type: number}
+                sigma: {$ref: "#/$defs/positive"}
+                log: {type: boolean, default: false}
+          parameters:
+            type: object
+            minProperties: 1
+            maxProperties: 5
+            additionalProperties:
+              type: array
+              minItems: 2
+              maxItems: 2
+              items: {type: [number, "null"]}
       roughness:
         type: object
         propertyNames: {$ref: "#/$defs/name"}

@@ -1,0 +1,61 @@
+"""The calibration's Gauss–Newton step on a map of a known linear model."""
+import numpy as np
+import pytest
+import xarray as xr
+
+from incline.calibration import gauss_newton
+
+
+def fake_map(J, f0, rows, parameters):
+    J = np.asarray(J, dtype=float)
+    return xr.Dataset({"change_central": (("row", "parameter"), J),
+                       "change_up": (("row", "parameter"), J),
+                       "change_down": (("row", "parameter"), -J),
+                       "default_value": ("row", np.asarray(f0, dtype=float))},
+                      coords={"row": rows, "parameter": parameters})
+
+
+def test_recovers_the_step_of_a_linear_model():
+    """Targets that a step Δ* reaches exactly: the step is Δ* (1e-10) and the predicted loss 0."""
+    rng = np.random.default_rng(3)
+    rows, parameters = [f"r{i}" for i in range(5)], ["a", "b", "c"]
+    J, f0 = rng.normal(size=(5, 3)), rng.normal(size=5) + 5
+    truth = np.array([0.7, -1.2, 0.3])
+    ds = fake_map(J, f0, rows, parameters)
+    sigma = rng.uniform(0.5, 2, 5)
+    targets = {r: {"target": f0[i] + J[i] @ truth, "sigma": sigma[i]} for i, r in enumerate(rows)}
+    out = gauss_newton.step(ds, targets, parameters, {})
+    np.testing.assert_allclose(out["delta"], truth, atol=1e-10)
+    assert out["loss_predicted"] == pytest.approx(0.0, abs=1e-18)
+    np.testing.assert_allclose([out["predicted"][r] for r in rows], [targets[r]["target"] for r in rows])
+    # the covariance is (Jᵀ W J)⁻¹ with W = 1/σ²
+    A = J / sigma[:, None]
+    np.testing.assert_allclose(out["covariance"], np.linalg.inv(A.T @ A), rtol=1e-10)
+
+
+def test_bounds_and_log_rows():
+    """A bound the unbounded optimum violates is active at the solution; a log row fits ln f."""
+    rows, parameters = ["k", "t"], ["a", "b"]
+    J, f0 = [[0.5, 0.0], [0.0, 1.0]], [1.0, 2.0]
+    ds = fake_map(J, f0, rows, parameters)
+    targets = {"k": {"target": np.e, "sigma": 1.0, "log": True}, "t": {"target": -1.0, "sigma": 1.0}}
+    out = gauss_newton.step(ds, targets, parameters, {"b": (0.0, None)})
+    assert out["delta"][1] == pytest.approx(0.0, abs=1e-12)        # wants -3, bounded at 0
+    assert out["delta"][0] == pytest.approx(2.0, rel=1e-10)         # ln f0 + J/f0 Δ = 1: Δ = 1/0.5
+
+
+def test_a_target_the_map_could_not_measure_is_refused():
+    ds = fake_map([[np.nan]], [1.0], ["r"], ["a"])
+    ds["change_up"][:] = np.nan
+    ds["change_down"][:] = np.nan
+    with pytest.raises(ValueError, match="no change"):
+        gauss_newton.step(ds, {"r": {"target": 2.0, "sigma": 1.0}}, ["a"], {})
+
+
+def test_parameter_values_follow_each_kind():
+    spec = {"m": {"paths": ["x"], "kind": "relative", "step": 0.5, "x0": {"x": 0.04}},
+            "s": {"paths": ["lo", "hi"], "signs": [-1, 1], "kind": "absolute", "step": 0.02,
+                  "x0": {"lo": 0.2, "hi": 0.25}},
+            "h": {"paths": ["n"], "kind": "absolute", "step": 2, "x0": {"n": 0.0}, "set": {"r": 0.8}}}
+    out = gauss_newton.parameter_values(spec, ["m", "s", "h"], [1.0, 0.5, 0.25])
+    assert out == pytest.approx({"x": 0.06, "lo": 0.19, "hi": 0.26, "n": 0.5, "r": 0.8})
