@@ -6,7 +6,7 @@ from incline.calibration import sensitivity as sensitivity_map
 SENSITIVITY = sensitivity_map.points(config) if "sensitivity" in config else {}
 # where the map goes: an overlay (config/screening.yaml) can send a second map elsewhere
 SENSITIVITY_DIR = config.get("sensitivity", {}).get("output_dir", "results/sensitivity")
-SENSITIVITY_NAME = SENSITIVITY_DIR.rstrip("/").split("/")[-1]
+SENSITIVITY_NAME = Path(SENSITIVITY_DIR).name
 
 
 def sensitivity_candidate(w):
