@@ -38,7 +38,7 @@ def test_bounds_and_log_rows():
     rows, parameters = ["k", "t"], ["a", "b"]
     J, f0 = [[0.5, 0.0], [0.0, 1.0]], [1.0, 2.0]
     ds = fake_map(J, f0, rows, parameters)
-    targets = {"k": {"target": np.e, "sigma": 1.0, "log": True}, "t": {"target": -1.0, "sigma": 1.0}}
+    targets = {"k": {"target": np.e, "sigma": np.e, "log": True}, "t": {"target": -1.0, "sigma": 1.0}}
     out = gauss_newton.step(ds, targets, parameters, {"b": (0.0, None)})
     assert out["delta"][1] == pytest.approx(0.0, abs=1e-12)        # wants -3, bounded at 0
     assert out["delta"][0] == pytest.approx(2.0, rel=1e-10)         # ln f0 + J/f0 Δ = 1: Δ = 1/0.5

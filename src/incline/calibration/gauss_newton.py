@@ -5,9 +5,10 @@ The map (`snakemake sensitivity`, results/sensitivity/jacobian.nc) gives, for ev
 value f0 at the default point and its change per step of each parameter, measured with common random
 numbers. With targets y and scales σ fixed beforehand (config `calibration.gauss_newton`), the step Δ
 (in units of each parameter's map step) minimises the linearised loss Σ_t ((f0_t + J_t Δ − y_t)/σ_t)²
-within the parameters' bounds (scipy.optimize.lsq_linear). A row scored on a log scale (K) uses
-ln f with J / f0. The step's covariance (Jᵀ W J)⁻¹ comes from the targets' σ; carried through J it
-is the band every other row of the map gets: f0 + J Δ ± sqrt(diag(J C Jᵀ)).
+within the parameters' bounds (scipy.optimize.lsq_linear). A row scored on a log scale (K) uses ln f
+with J / f0, its σ a factor (the residual is ln(f/y) / ln σ). The step's covariance (Jᵀ W J)⁻¹ comes
+from the targets' σ; carried through J it is the band every other row of the map gets:
+f0 + J Δ ± sqrt(diag(J C Jᵀ)).
 The linearisation is only as good as the map's steps are small; a proposal is checked by simulating it.
 """
 import math
@@ -45,14 +46,16 @@ def step(ds, targets, parameters, bounds):
     if not np.all(np.isfinite(J)):
         bad = [(rows[i], parameters[k]) for i, k in zip(*np.nonzero(~np.isfinite(J)), strict=True)]
         raise ValueError(f"the map has no change for {bad}")
-    residual0 = np.where(log, np.log(f0) - np.log(y), f0 - y) / sigma
-    A = np.where(log[:, None], J / f0[:, None], J) / sigma[:, None]
+    # a log row scores ln f with σ a factor: residual ln(f0/y)/ln σ, slope J/(f0 ln σ)
+    scale = np.where(log, np.log(np.where(log, sigma, np.e)), sigma)
+    residual0 = np.array([math.log(f / t) if lg else f - t for f, t, lg in zip(f0, y, log, strict=True)]) / scale
+    A = np.array([J[i] / f0[i] if log[i] else J[i] for i in range(len(rows))]) / scale[:, None]
     lo = np.array([-np.inf if bounds.get(p, (None, None))[0] is None else bounds[p][0] for p in parameters])
     hi = np.array([np.inf if bounds.get(p, (None, None))[1] is None else bounds[p][1] for p in parameters])
     fit = lsq_linear(A, -residual0, bounds=(lo, hi), method="bvls")
     delta = fit.x
     covariance = np.linalg.pinv(A.T @ A)
-    all_rows = list(ds["row"].values)
+    all_rows = [str(r) for r in ds["row"].values]
     g0, G = jacobian(ds, all_rows, parameters)
     band = np.sqrt(np.einsum("ij,jk,ik->i", G, covariance, G))
     return {
