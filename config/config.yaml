@@ -7,18 +7,22 @@ beds:
   sand:            # the experiments' surface: glued sand grains (paper: r 0.20-0.25 mm), compacity 0.8
     length_cm: 50
     width_cm: 2
-    # Calibrated (`snakemake --cores 2 calibrate`, run 2026-12-16 08:21 UTC at commit de3d225, 26 points,
-    # best loss 0.50: theta_T(2 mm) 4.53, theta_AB(10.3 mm) 2.50 deg, K(10.3 mm) 0.38 m/s2; docs/calibration.md).
-    # The paper's grain radii, no jitter; the glue layer as EPSD rolling resistance and a low restitution.
-    r_min_mm: 0.20
-    r_max_mm: 0.25
+    # Calibrated in two steps (docs/calibration.md). Wave 2 (`snakemake --cores 2 calibrate`, 2026-12-16 08:21 UTC,
+    # commit de3d225, 26 points, best loss 0.50): the glue layer as EPSD rolling resistance (mu_roll 0.04, the
+    # ball's lever) and a low restitution (e_n 0.3). Wave 3 (`snakemake --cores 2 calibrate_gauss_newton`, one
+    # Gauss-Newton step on the sensitivity map of 2026-12-17 12:30 UTC at commit 1b0630c, six targets fixed in
+    # calibration.gauss_newton; the step simulated with the map's seeds: loss 15.5 -> 5.6, theta_T(2 mm) 5.09,
+    # theta_AB(10.3 mm) 2.63 deg, K(10.3 mm) 0.40 m/s2, theta_AB(3 mm) 4.63 deg, alpha(5 deg) 0.28 /cm):
+    # a wider radius spread than the paper's nominal 0.20-0.25 mm (+-0.0095 mm +- 0.006) and sparse holes
+    # (0.79 +- 1.05 per cm2 of radius 0.8 mm, ~1.6% of the grains: the paper's "occasional big defect").
+    r_min_mm: 0.1905
+    r_max_mm: 0.2595
     fraction: 0.80
     height_jitter_mm: 0.0
     seed: 1
-    # Holes (off by default): base grains whose centres lie in random disks, Poisson centres at this density,
-    # are removed; 2 per cm2 of radius 0.8 mm takes ~4% of the grains (1 - exp(-n pi a^2)).
-    # holes_per_cm2: 2
-    # hole_radius_mm: 0.8
+    # holes: base grains whose centres lie in random disks (Poisson centres at this density) are removed
+    holes_per_cm2: 0.794
+    hole_radius_mm: 0.8
     contact:
       roll_lever: ball
       mu_roll: 0.04
