@@ -34,7 +34,9 @@ def test_steps_about_the_default_point(config):
     assert 0.5 * (up["beds.sand.r_min_mm"] + up["beds.sand.r_max_mm"]) == pytest.approx(mean)
     assert up["beds.sand.r_max_mm"] - up["beds.sand.r_min_mm"] > 0.05
     assert set(p["holes"]) == {"up"} and set(p["height_jitter"]) == {"up"}
-    assert dict(p["holes"]["up"].values) == {"beds.sand.holes_per_cm2": 2.0, "beds.sand.hole_radius_mm": 0.8}
+    holes = config["beds"]["sand"].get("holes_per_cm2", 0.0)     # below one step: the down arm leaves bounds
+    assert dict(p["holes"]["up"].values) == pytest.approx({"beds.sand.holes_per_cm2": holes + 2.0,
+                                                           "beds.sand.hole_radius_mm": 0.8})
 
 
 def test_points_are_candidates_seeded_on_the_condition(config):
@@ -43,8 +45,8 @@ def test_points_are_candidates_seeded_on_the_condition(config):
     points = sensitivity.points(config)
     assert list(points)[0] == "base" and "holes__down" not in points and "holes__up" in points
     base = dict(points["base"].overrides)
-    assert base["beds.sand.contact.roll_stiffness"] == 1.0 and base["beds.sand.holes_per_cm2"] == 0.0
-    assert "beds.sand.contact.e_n" not in base   # the config sets it
+    assert base["beds.sand.contact.roll_stiffness"] == 1.0
+    assert "beds.sand.contact.e_n" not in base and "beds.sand.holes_per_cm2" not in base   # the config sets them
     params = [sensitivity.point_params(config, c) for c in points.values()]
     assert len({p["seed"] for p in params}) == 1
     assert len({tuple(stage.conditions(p["metrics"])) for p in params}) == 1
