@@ -215,7 +215,8 @@ def test_report_holds_every_figure_table_and_scorecard(tree):
     config = read_config(tree)
     from incline.figures import FIGURES
     for fig in config["figures"]:
-        name = {"table1": "table1.csv", "energy_ledger": "energy_ledger.png"}.get(fig, f"{fig}_{FIGURES[fig]}.png")
+        special = {"table1": "table1.csv", "energy_ledger": "energy_ledger.png"}
+        name = special[fig] if fig in special else f"{fig}_{FIGURES[fig]}.png"
         assert name in report, name
     for name in ("scorecard.md", "regime_map.png", "bed_sand.png"):
         assert name in report, name
