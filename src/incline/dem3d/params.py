@@ -36,7 +36,7 @@ class Params:
                                  # or "epsd2" (LIGGGHTS: k_t lever², no dashpot); see contact.rolling_constants
     roll_stiffness: float = 1.0  # a factor on the convention's k_r (as LIGGGHTS epsd3's coefficient)
     ledger: bool = False         # integrate the per-ball energy ledger and flight statistics (kernel.run_ball);
-                                 # off by default: it costs ~50% of a contact step (benchmarks/dem3d_speed.py)
+                                 # off by default: +40–130% per contact step (benchmarks/dem3d_speed.py)
 
     def __post_init__(self):
         def need(ok, field, what):
