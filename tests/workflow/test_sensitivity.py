@@ -55,3 +55,10 @@ def test_tiny_sensitivity_end_to_end(tmp_path):
     text = (out / "summary.md").read_text()
     assert "## Rows the reduced campaign set cannot cover" in text and "traces.*" in text
     assert "Nothing to be done" in snakemake(workdir, "-n", "sensitivity").output
+
+
+def test_the_gauss_newton_calibration_plans_the_map_then_its_step(workflow_copy):
+    """`snakemake -n calibrate_gauss_newton`: the map's jobs, then the one step that reads its Jacobian."""
+    jobs = planned(workflow_copy, "calibrate_gauss_newton")
+    assert ("calibrate_gauss_newton", "results/calibration/gauss_newton.yaml") in jobs
+    assert ("sensitivity_gather", "results/sensitivity/jacobian.nc") in jobs
