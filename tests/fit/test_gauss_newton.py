@@ -59,3 +59,39 @@ def test_parameter_values_follow_each_kind():
             "h": {"paths": ["n"], "kind": "absolute", "step": 2, "x0": {"n": 0.0}, "set": {"r": 0.8}}}
     out = gauss_newton.parameter_values(spec, ["m", "s", "h"], [1.0, 0.5, 0.25])
     assert out == pytest.approx({"x": 0.06, "lo": 0.19, "hi": 0.26, "n": 0.5, "r": 0.8})
+
+
+def test_the_stage_writes_the_step_its_config_values_and_an_overlay(tmp_path):
+    """calibration_step on a map file: the step's config values follow each parameter's kind from the map's
+    default point, and the overlay sets them as nested config."""
+    import json
+
+    import yaml
+
+    from incline.stages import calibration_step
+
+    rows, parameters = ["t", "k"], ["mu_roll", "holes"]
+    ds = fake_map([[1.0, 0.0], [0.0, 0.5]], [4.0, 1.0], rows, parameters)
+    ds["paper"] = ("row", [4.5, 1.25])
+    ds["tolerance"] = ("row", [0.5, 0.3])
+    ds["default_setting"] = ("parameter", [json.dumps({"beds.sand.contact.mu_roll": 0.04}),
+                                           json.dumps({"beds.sand.holes_per_cm2": 0.0})])
+    ds.to_netcdf(tmp_path / "jacobian.nc")
+    specs = {"mu_roll": {"paths": ["beds.sand.contact.mu_roll"], "kind": "relative", "step": 0.125},
+             "holes": {"paths": ["beds.sand.holes_per_cm2"], "kind": "absolute", "step": 2,
+                       "set": {"beds.sand.hole_radius_mm": 0.8}}}
+    protocol = {"targets": {"t": {"target": 4.5, "sigma": 0.5}, "k": {"target": 1.25, "sigma": 0.3}},
+                "parameters": {"mu_roll": [-2, 2], "holes": [0, 3]}}
+    out = tmp_path / "step.yaml"
+    calibration_step.run({"jacobian": str(tmp_path / "jacobian.nc")}, {"step": str(out)},
+                         {"protocol": protocol, "parameters": specs}, tmp_path / "log")
+    step = yaml.safe_load(out.read_text())
+    assert step["step_in_map_steps"]["mu_roll"]["delta"] == pytest.approx(0.5)
+    assert step["step_in_map_steps"]["holes"]["delta"] == pytest.approx(0.5)
+    assert step["values"] == pytest.approx({"beds.sand.contact.mu_roll": 0.0425, "beds.sand.holes_per_cm2": 1.0,
+                                            "beds.sand.hole_radius_mm": 0.8})
+    sand = step["overlay"]["beds"]["sand"]
+    assert sand["contact"]["mu_roll"] == pytest.approx(0.0425)
+    assert (sand["holes_per_cm2"], sand["hole_radius_mm"]) == pytest.approx((1.0, 0.8))
+    assert step["overlay"]["sensitivity"]["output_dir"] == "results/calibration/proposal"
+    assert step["loss_predicted"] == pytest.approx(0.0, abs=1e-18)

@@ -113,6 +113,5 @@ rule calibrate_gauss_newton:
     params:
         protocol=plain(config.get("calibration", {}).get("gauss_newton", {})),
         parameters=plain(config.get("sensitivity", {}).get("parameters", {})),
-        bed=config.get("sensitivity", {}).get("bed", ""),
     script:
         "../scripts/calibration_step.py"

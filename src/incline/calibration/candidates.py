@@ -84,6 +84,12 @@ def get_path(config, path, default=None):
     return node.get(leaf, default)
 
 
+def set_path(config, path, value):
+    """Set the value at a dotted path, creating the mappings missing along it."""
+    node, leaf = _walk(config, path, create=True)
+    node[leaf] = value
+
+
 def apply(config, candidate):
     """The candidate's config: a deep copy with its roughness variant and overrides applied.
 
@@ -95,8 +101,7 @@ def apply(config, candidate):
     if candidate.roughness:
         out["beds"][cal["bed"]].update(copy.deepcopy(cal["roughness"][candidate.roughness]))
     for path, value in candidate.overrides:
-        node, leaf = _walk(out, path, create=True)
-        node[leaf] = value
+        set_path(out, path, value)
     return out
 
 

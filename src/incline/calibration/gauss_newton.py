@@ -16,6 +16,8 @@ import math
 import numpy as np
 from scipy.optimize import lsq_linear
 
+from incline.calibration.sensitivity import stepped
+
 
 def jacobian(ds, rows, parameters):
     """(f0, J) for these rows and parameters from the map: the central difference per step, or where
@@ -74,9 +76,7 @@ def parameter_values(map_config, parameters, delta):
     for name, d in zip(parameters, delta, strict=True):
         spec = map_config[name]
         for path, sign in zip(spec["paths"], spec.get("signs", [1] * len(spec["paths"])), strict=True):
-            x0, h = float(spec["x0"][path]), float(spec["step"])
-            s = sign * d
-            out[path] = {"absolute": x0 + s * h, "relative": x0 * (1 + s * h), "log": x0 * h ** s}[spec["kind"]]
+            out[path] = stepped(spec["kind"], float(spec["x0"][path]), float(spec["step"]), sign * d)
         for path, value in spec.get("set", {}).items():
             if d != 0:
                 out[path] = value

@@ -59,7 +59,8 @@ def _default(config, spec, path):
     return value
 
 
-def _stepped(kind, x0, h, sign):
+def stepped(kind, x0, h, sign):
+    """x0 moved by sign steps of size h of this kind (absolute, relative or log); sign may be fractional."""
     if kind == "absolute":
         return x0 + sign * h
     if kind == "relative":
@@ -87,7 +88,7 @@ def arm_values(config, name):
             if not isinstance(x0, (int, float)) or isinstance(x0, bool):
                 raise grid.ConfigError(f"sensitivity.parameters.{name}: {path} has no numeric value in the config "
                                        "and the parameter gives no `default`")
-            values.append((path, _round(_stepped(spec["kind"], float(x0), float(spec["step"]), sign * s))))
+            values.append((path, _round(stepped(spec["kind"], float(x0), float(spec["step"]), sign * s))))
         if all(lo <= v <= hi for _, v in values):
             out[arm] = Step(name, arm, tuple(values) + tuple((p, v) for p, v in spec.get("set", {}).items()))
     if not out:

@@ -1,7 +1,7 @@
 """Stage calibration_step: one Gauss–Newton step of the calibration on the sensitivity map's Jacobian.
 
 inputs: jacobian (results/sensitivity/jacobian.nc); outputs: step (YAML); params: protocol (config
-`calibration.gauss_newton`), parameters (config `sensitivity.parameters`), bed (the map's bed name).
+`calibration.gauss_newton`), parameters (config `sensitivity.parameters`).
 The YAML holds the step in map steps ± its σ, the config values it means, the linearised prediction
 with its band for every row of the map, and an overlay that evaluates the proposal with the map's own
 conditions and seeds (`snakemake --cores 2 <output_dir>/points/base.nc --configfile <overlay>`).
@@ -14,6 +14,7 @@ import yaml
 
 from incline import output
 from incline.calibration import gauss_newton
+from incline.calibration.candidates import set_path
 from incline.inputs import load_netcdf
 from incline.stages._job import stage
 
@@ -41,8 +42,7 @@ def run(inputs, outputs, params, log):
                           "paper": _num(float(ds["paper"].sel(row=r))),
                           "tolerance": _num(float(ds["tolerance"].sel(row=r)))}
                       for r in out["predicted"]},
-        "overlay": {"sensitivity": {"output_dir": "results/calibration/proposal"},
-                    "beds": {params["bed"]: _nested(values, params["bed"])}},
+        "overlay": _overlay(values),
     }
     output.write_text(outputs["step"], yaml.safe_dump(result, sort_keys=False))
     log.info("Gauss-Newton step: loss %.3g -> %.3g predicted; %s", out["loss_before"], out["loss_predicted"],
@@ -53,14 +53,9 @@ def _num(x):
     return None if not math.isfinite(x) else float(x)
 
 
-def _nested(values, bed):
-    """The bed's part of the config values, as a nested mapping for an overlay."""
-    out = {}
+def _overlay(values):
+    """A config overlay that sets the step's values and sends the map run at them to its own folder."""
+    overlay = {"sensitivity": {"output_dir": "results/calibration/proposal"}}
     for path, value in values.items():
-        parts = path.split(".")
-        assert parts[:2] == ["beds", bed], path
-        node = out
-        for key in parts[2:-1]:
-            node = node.setdefault(key, {})
-        node[parts[-1]] = float(value)
-    return out
+        set_path(overlay, path, float(value))
+    return overlay
