@@ -12,6 +12,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/report.smk"
 include: "workflow/rules/calibrate.smk"
 include: "workflow/rules/sensitivity.smk"
+include: "workflow/rules/gauss_newton.smk"
 
 
 rule all:

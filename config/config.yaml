@@ -198,24 +198,40 @@ calibration:
         beds.sand.contact.roll_lever: [reduced]
         beds.sand.contact.mu_roll: [0.72, 0.84, 0.96]
         beds.sand.contact.e_n: [0.6]
-  gauss_newton:          # the continuous search (issue 19): one Gauss-Newton step on the sensitivity map's Jacobian,
-                         # `snakemake --cores 2 calibrate_gauss_newton` -> results/calibration/gauss_newton.yaml.
-                         # Fixed before the step was computed (2026-12-17): wave 2's three targets, the 10.3 mm
-                         # ball moving at 2.75 deg, and two rows the map shows the parameters can reach. K(3 mm)
-                         # is not a target: no parameter of the map moves it by more than 0.22 tolerance per step.
-    map: results/sensitivity/jacobian.nc
-    targets:             # scorecard row: target, sigma (log: scored on ln, sigma a factor)
+  gauss_newton:          # the calibration (issue 19): `snakemake --cores 2 calibrate` -> results/calibration/gauss_newton/
+    # Iterated Gauss-Newton steps, each on a sensitivity map (sensitivity.parameters' steps, sensitivity.metrics'
+    # conditions and seeds) of these parameters and rows at the current point. Fixed 2026-12-17 before the first
+    # step (commit 97bb672): the six targets, their sigmas and four parameters. Fixed before the iterations
+    # (2026-12-17, second session): the count, the convergence rule, the trust region and the band rows.
+    # fig04.theta_AB.D3 is measured as the scorecard does (theta_T of alpha(theta) at 3 mm, X_i 0.2 cm); the first
+    # step's map measured it as the trapped fraction's 0.5 crossing. K(3 mm) is not a target: no parameter of the
+    # map moves it by more than 0.22 tolerance per step (a model-form finding, docs/sensitivity.md).
+    output_dir: results/calibration/gauss_newton
+    iterations: 3          # at most this many maps; the last proposal is then simulated once more
+    min_gain: 1.0          # converged: the step would lower the loss by < 1, or moves every parameter < its 1 sigma
+    missing_penalty: 100   # a target the check point cannot measure (a 10-sigma miss)
+    targets:               # scorecard row: target, sigma (log: scored on ln, sigma a factor)
       fig02.theta_T.D2: {target: 4.6, sigma: 0.3}
       fig04.theta_AB.D10.3: {target: 2.5, sigma: 0.25}
       table1.K.D10.3: {target: 0.5, sigma: 1.5, log: true}
       fig04.moving.D10.3.theta2.75: {target: 0.0, sigma: 0.05}
       fig04.theta_AB.D3: {target: 4.4, sigma: 0.5}
       fig01.alpha.theta5: {target: 0.5, sigma: 0.15}
-    parameters:          # the map's parameters, with bounds on the step in map steps
+    parameters:            # one step's bounds in map steps (a trust region), narrowed by sensitivity.parameters' bounds
       mu_roll: [-2, 2]
-      holes: [0, 3]
+      holes: [-3, 3]
       radius_spread: [-1, 3]
-      height_jitter: [0, 2]
+      height_jitter: [-2, 2]
+    band_rows:             # validation rows measured by every map too: the adopted point's band and its check
+      - table1.K.D2
+      - table1.K.D3
+      - table1.K.D4.7
+      - table1.K.D6.3
+      - table1.K.D7.1
+      - fig05.theta_T.Xi0.3
+      - fig01.alpha.theta3.5
+      - fig01.peak.theta3.5
+      - energy.travel_before_trapping
   metrics:               # the loss: sum of ((ours - target)/sigma)^2 over these three targets only
     theta_T:             # theta_T(2 mm): zero of alpha = b - a' sin(theta), alpha by censored MLE (as Fig. 2's fit)
       target_deg: 4.6
@@ -281,17 +297,19 @@ sensitivity:
     table1.V_l.D4.7: {kind: V_l, D_mm: 4.7, theta_deg: 2, Xi_cm: [0.5, 1, 2, 4.5, 10.5, 16.5], n_balls: 64}
     energy.travel_before_trapping: {kind: travel, D_mm: 6.3, theta_deg: 2, Xi_cm: [0.5, 4.5, 10.5, 16.5, 18.5],
                                     n_balls: 64}
-    fig02.theta_T.D2: {kind: theta_T, D_mm: 2, theta_deg: [3, 3.5, 4, 4.5, 5, 5.5, 6, 7], Xi_cm: 0.2, n_balls: 48}
+    fig02.theta_T.D2: {kind: theta_T, D_mm: 2, theta_deg: [3, 3.5, 4, 4.5, 5, 5.5, 6, 7], Xi_cm: 0.2, n_balls: 64}
     fig01.alpha.theta3.5: {kind: alpha, D_mm: 2, theta_deg: 3.5, Xi_cm: 0.2, n_balls: 128}
     fig01.alpha.theta5: {kind: alpha, D_mm: 2, theta_deg: 5, Xi_cm: 0.2, n_balls: 128}
     fig01.peak.theta3.5: {kind: peak, D_mm: 2, theta_deg: 3.5, Xi_cm: 0.2, n_balls: 128}
-    fig04.theta_AB.D3: {kind: theta_AB, D_mm: 3, theta_deg: [3, 3.5, 4, 4.5, 5, 5.5, 6], Xi_cm: 0.3, n_balls: 48}
-    fig05.theta_T.Xi0.3: {kind: theta_T, D_mm: 3, theta_deg: [3, 3.5, 4, 4.5, 5, 5.5, 6], Xi_cm: 0.3, n_balls: 48}
-    fig04.theta_AB.D10.3: {kind: theta_AB, D_mm: 10.3, theta_deg: [2, 2.25, 2.5, 2.75, 3], Xi_cm: 4.5, n_balls: 48}
+    # Fig. 4's theta_AB(3 mm) as the scorecard measures it: theta_T of alpha(theta), at Fig. 4's X_i
+    fig04.theta_AB.D3: {kind: theta_T, D_mm: 3, theta_deg: [2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6], Xi_cm: 0.2, n_balls: 64}
+    fig05.theta_T.Xi0.3: {kind: theta_T, D_mm: 3, theta_deg: [2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6], Xi_cm: 0.3,
+                          n_balls: 64}
+    fig04.theta_AB.D10.3: {kind: theta_AB, D_mm: 10.3, theta_deg: [2, 2.25, 2.5, 2.75, 3], Xi_cm: 4.5, n_balls: 64}
     fig04.trapped.D10.3.theta2: {kind: trapped_fraction, expect: trapped, D_mm: 10.3, theta_deg: 2, Xi_cm: 4.5,
-                                 n_balls: 48}
+                                 n_balls: 64}
     fig04.moving.D10.3.theta2.75: {kind: trapped_fraction, expect: moving, D_mm: 10.3, theta_deg: 2.75, Xi_cm: 4.5,
-                                   n_balls: 48}
+                                   n_balls: 64}
   not_covered:           # scorecard rows the conditions above cannot measure, and why
     traces.*: "the md bed's traces (rolling onset, its independence of V_i, long jumps): the parameters step the sand bed"
     fig09.linear_at_high_energy: "the md bed (Fig. 9): the parameters step the sand bed"

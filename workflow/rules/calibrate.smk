@@ -1,5 +1,7 @@
-# The calibration (docs/calibration.md): `snakemake calibrate` scores every candidate of config["calibration"]
-# by the protocol fixed there. Not part of `rule all`: its best values are copied into the config by hand.
+# Wave 2's calibration grid (docs/calibration.md): `snakemake calibrate_grid` scores every candidate of
+# config["calibration"]["searches"] by the protocol fixed there. The calibration itself is now the iterated
+# Gauss-Newton search of gauss_newton.smk (`snakemake calibrate`). Neither is part of `rule all`: their
+# values are copied into the config by hand.
 from incline.calibration import candidates as calibration_candidates
 from incline.calibration import stage as calibration_stage
 
@@ -25,7 +27,7 @@ def calibration_bed_settings(w):
 
 def calibration_points(w):
     if not CALIBRATION:
-        raise WorkflowError("`calibrate` needs a `calibration` section in the config (see docs/calibration.md)")
+        raise WorkflowError("`calibrate_grid` needs a `calibration` section in the config (see docs/calibration.md)")
     return [f"results/calibration/points/{name}.nc" for name in CALIBRATION]
 
 
@@ -93,25 +95,6 @@ rule calibration_gather:
         "../scripts/calibration_gather.py"
 
 
-rule calibrate:
+rule calibrate_grid:
     input:
         rules.calibration_gather.output,
-
-
-rule calibrate_gauss_newton:
-    input:
-        jacobian=config.get("calibration", {}).get("gauss_newton", {}).get("map", "results/sensitivity/jacobian.nc"),
-        code=code("stages.calibration_step"),
-    output:
-        step="results/calibration/gauss_newton.yaml",
-    log:
-        "logs/calibration/gauss_newton.log",
-    threads: 1
-    resources:
-        mem_mb=1000,
-        runtime=10,
-    params:
-        protocol=plain(config.get("calibration", {}).get("gauss_newton", {})),
-        parameters=plain(config.get("sensitivity", {}).get("parameters", {})),
-    script:
-        "../scripts/calibration_step.py"

@@ -182,10 +182,16 @@ properties:
       gauss_newton:
         type: object
         additionalProperties: false
-        required: [map, targets, parameters]
-        description: "one Gauss-Newton step on the sensitivity map (incline.calibration.gauss_newton)"
+        required: [iterations, targets, parameters]
+        description: "the calibration: iterated Gauss-Newton steps on sensitivity maps (incline.calibration.gauss_newton)"
         properties:
-          map: {type: string}
+          output_dir: {type: string, default: results/calibration/gauss_newton}
+          iterations: {type: integer, minimum: 1, maximum: 10}
+          min_gain: {type: number, minimum: 0, default: 1.0}
+          missing_penalty: {$ref: "#/$defs/positive", default: 100}
+          band_rows:
+            type: array
+            items: {type: string}
           targets:
             type: object
             minProperties: 1

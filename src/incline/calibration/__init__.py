@@ -8,11 +8,12 @@ summary). Every candidate is simulated and scored by the same protocol, fixed in
 `calibration` section before the search runs; docs/calibration.md states it, docs/sensitivity.md the
 map. Public here: check (called by common.smk before any job runs).
 """
-from . import candidates, sensitivity
+from . import candidates, gauss_newton, sensitivity
 
 
 def check(config, validate=None):
     """Raise ConfigError, naming the key, for a calibration or sensitivity section a point cannot run with."""
     candidates.check(config, validate)
     sensitivity.check(config, validate)
+    gauss_newton.check(config)
     return config

@@ -1,6 +1,6 @@
 """The calibration's continuous search: a Gauss–Newton step on the sensitivity map's Jacobian.
 
-Public: jacobian, step, parameter_values.
+Public: jacobian, step, parameter_values, step_bounds, residuals, loss, converged, map_config, check.
 The map (`snakemake sensitivity`, results/sensitivity/jacobian.nc) gives, for every scorecard row, its
 value f0 at the default point and its change per step of each parameter, measured with common random
 numbers. With targets y and scales σ fixed beforehand (config `calibration.gauss_newton`), the step Δ
@@ -10,12 +10,20 @@ with J / f0, its σ a factor (the residual is ln(f/y) / ln σ). The step's covar
 from the targets' σ; carried through J it is the band every other row of the map gets:
 f0 + J Δ ± sqrt(diag(J C Jᵀ)).
 The linearisation is only as good as the map's steps are small; a proposal is checked by simulating it.
+
+The search iterates (`snakemake calibrate`): iteration k maps the protocol's parameters and rows at the
+point x_k (map_config), takes the step to x_{k+1}, and stops when the step has converged (converged)
+or after the protocol's number of iterations; x_{k+1} is then simulated once more, and the adopted point
+is the simulated one with the lowest loss, never an unverified prediction.
 """
+import copy
 import math
 
 import numpy as np
 from scipy.optimize import lsq_linear
 
+from incline import config as grid
+from incline.calibration.candidates import set_path
 from incline.calibration.sensitivity import stepped
 
 
@@ -81,3 +89,101 @@ def parameter_values(map_config, parameters, delta):
             if d != 0:
                 out[path] = value
     return out
+
+
+def _steps_to(kind, x0, h, value):
+    """The signed number of steps of this kind that takes x0 to value (stepped's inverse)."""
+    if kind == "absolute":
+        return (value - x0) / h
+    if kind == "relative":
+        return (value / x0 - 1) / h
+    return math.log(value / x0) / math.log(h)
+
+
+def step_bounds(protocol_bounds, specs, parameters):
+    """{parameter: (low, high)} in map steps: the protocol's bounds on one step (a trust region, None
+    for open) narrowed by each stepped path's own `bounds` in config units (holes ≥ 0, jitter ≥ 0).
+
+    specs: config `sensitivity.parameters`, with each path's value at the map's point in `x0`.
+    """
+    out = {}
+    for p in parameters:
+        low, high = protocol_bounds[p]
+        lo = -math.inf if low is None else float(low)
+        hi = math.inf if high is None else float(high)
+        spec = specs[p]
+        b_lo, b_hi = spec.get("bounds") or (None, None)
+        for path, sign in zip(spec["paths"], spec.get("signs", [1] * len(spec["paths"])), strict=True):
+            x0 = float(spec["x0"][path])
+            for b, side in ((b_lo, -1), (b_hi, 1)):
+                if b is None or (spec["kind"] == "log" and b <= 0):
+                    continue
+                d = _steps_to(spec["kind"], x0, float(spec["step"]), float(b)) / sign
+                if side * sign > 0:
+                    hi = min(hi, d)
+                else:
+                    lo = max(lo, d)
+        out[p] = (lo, hi)
+    return out
+
+
+def residuals(values, targets):
+    """{row: (ours − target)/σ} (a log row: ln(ours/target)/ln σ) of the rows in targets; a row not
+    measured (NaN or absent) is NaN."""
+    out = {}
+    for row, t in targets.items():
+        v = values.get(row, math.nan)
+        v = math.nan if v is None else float(v)
+        if t.get("log", False):
+            out[row] = math.log(v / t["target"]) / math.log(t["sigma"]) if v > 0 else math.nan
+        else:
+            out[row] = (v - t["target"]) / t["sigma"]
+    return out
+
+
+def loss(values, targets, missing_penalty):
+    """Σ residual² over the targets; each target not measured adds missing_penalty."""
+    r = residuals(values, targets).values()
+    return float(sum(x * x if math.isfinite(x) else missing_penalty for x in r))
+
+
+def converged(out, min_gain):
+    """Whether a step changes nothing the targets can resolve: the linearised loss falls by less than
+    min_gain, or every parameter moves by less than its own 1σ."""
+    sd = np.sqrt(np.diag(out["covariance"]))
+    return bool(out["loss_before"] - out["loss_predicted"] < min_gain or np.all(np.abs(out["delta"]) <= sd))
+
+
+def map_config(config, values=None):
+    """The config one iteration's map runs on: config moved to `values` ({dotted path: value}) with its
+    `sensitivity` section cut to the protocol's parameters and to its targets' and band rows' metrics."""
+    protocol = config["calibration"]["gauss_newton"]
+    out = copy.deepcopy(config)
+    for path, value in (values or {}).items():
+        set_path(out, path, value)
+    sens = out["sensitivity"]
+    rows = list(protocol["targets"]) + [r for r in protocol.get("band_rows", []) if r not in protocol["targets"]]
+    sens["parameters"] = {p: sens["parameters"][p] for p in protocol["parameters"]}
+    sens["metrics"] = {r: sens["metrics"][r] for r in rows}
+    sens["not_covered"] = {}
+    return out
+
+
+def check(config):
+    """Raise ConfigError, naming the key, where calibration.gauss_newton names a row or parameter the
+    sensitivity map does not have. A config without the section passes."""
+    protocol = config.get("calibration", {}).get("gauss_newton")
+    if protocol is None:
+        return config
+    sens = config.get("sensitivity")
+    if sens is None:
+        raise grid.ConfigError("calibration.gauss_newton needs a `sensitivity` section: its maps are sensitivity maps")
+    for key, names in (("targets", protocol["targets"]), ("band_rows", protocol.get("band_rows", []))):
+        for row in names:
+            if row not in sens["metrics"]:
+                raise grid.ConfigError(f"calibration.gauss_newton.{key}: {row!r} is not a row of sensitivity.metrics")
+    for name in protocol["parameters"]:
+        if name not in sens["parameters"]:
+            raise grid.ConfigError(f"calibration.gauss_newton.parameters: {name!r} is not one of "
+                                   f"sensitivity.parameters ({', '.join(sens['parameters'])})")
+    return config
