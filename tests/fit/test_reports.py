@@ -203,3 +203,15 @@ def test_calibration_targets_are_the_configs():
         assert rid in scorecard.CALIBRATION_TARGETS and rows[rid]["role"] == "calibration"
         target = next(v for k, v in metric.items() if k.startswith("target_"))
         assert rows[rid]["paper"] == pytest.approx(target)
+
+
+def test_the_gauss_newton_targets_are_calibration_rows_at_the_papers_values():
+    """Every target of the config's Gauss–Newton protocol is a calibration row of the scorecard, its
+    target the paper's value (a trapped fraction of 0 is the row's "moving")."""
+    config = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
+    targets = config["calibration"]["gauss_newton"]["targets"]
+    rows = {r["id"]: r for r in scorecard.build({}, [], PAPER)[1]["rows"]}
+    for rid, spec in targets.items():
+        assert rid in scorecard.CALIBRATION_TARGETS and rows[rid]["role"] == "calibration", rid
+        paper = rows[rid]["paper"]
+        assert (paper == "moving" and spec["target"] == 0) or paper == pytest.approx(spec["target"]), rid

@@ -48,7 +48,7 @@ def planned(workdir, *targets):
     out = snakemake(workdir, "-n", "--cores", "2", *targets).output
     jobs, rule = set(), None
     for line in out.splitlines():
-        match = re.match(r"^(?:local)?rule (\w+):", line.strip())
+        match = re.match(r"^(?:local)?(?:rule|checkpoint) (\w+):", line.strip())
         if match:
             rule = match.group(1)
         elif rule and line.strip().startswith("output:"):

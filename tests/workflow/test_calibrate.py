@@ -1,4 +1,4 @@
-"""`snakemake calibrate`: one job per candidate point, kept out of `rule all`, and a tiny run end to end."""
+"""`snakemake calibrate_grid` (wave 2's grid): one job per candidate point, kept out of `rule all`, and a tiny run end to end."""
 import math
 import shutil
 from pathlib import Path
@@ -19,7 +19,7 @@ def n_candidates(calibration):
 
 def test_dry_run_plans_one_job_per_point(workflow_copy):
     calibration = read_config(workflow_copy)["calibration"]
-    jobs = planned(workflow_copy, "calibrate")
+    jobs = planned(workflow_copy, "calibrate_grid")
     points = {out for rule, out in jobs if rule == "calibration_point"}
     beds = {out for rule, out in jobs if rule == "calibration_bed"}
     assert len(points) == n_candidates(calibration)
@@ -33,7 +33,7 @@ def test_a_searched_value_the_schema_forbids_fails_before_any_job(workflow_copy)
     config = read_config(workflow_copy)
     config["calibration"]["searches"]["ball_lever"]["grid"]["beds.sand.contact.e_n"] = [0.6, 1.5]
     write_config(workflow_copy, config)
-    result = snakemake(workflow_copy, "-n", "calibrate", check=False)
+    result = snakemake(workflow_copy, "-n", "calibrate_grid", check=False)
     assert result.returncode != 0
     assert "calibration point ball_lever__" in result.output and "__e_n_1.5" in result.output
     assert "beds.sand.contact.e_n" in result.output and "1.5" in result.output
@@ -47,7 +47,7 @@ def test_tiny_calibration_end_to_end(tmp_path):
     config = yaml.safe_load((HERE / "tiny.yaml").read_text())
     config.update(yaml.safe_load((HERE / "tiny_calibration.yaml").read_text()))
     write_config(workdir, config)
-    snakemake(workdir, "--cores", "2", "calibrate")
+    snakemake(workdir, "--cores", "2", "calibrate_grid")
     out = workdir / "results" / "calibration"
     points = xr.load_dataset(out / "points.nc")
     cal = config["calibration"]
@@ -64,4 +64,4 @@ def test_tiny_calibration_end_to_end(tmp_path):
     best = yaml.safe_load(text)["beds"][cal["bed"]]
     assert best.pop("contact") == {"mu_roll": points[path].values[points["rank"].values == 1][0]}
     assert best == cal["roughness"]["smooth"]
-    assert "Nothing to be done" in snakemake(workdir, "-n", "calibrate").output
+    assert "Nothing to be done" in snakemake(workdir, "-n", "calibrate_grid").output

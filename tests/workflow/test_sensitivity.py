@@ -8,6 +8,8 @@ import yaml
 
 from conftest import copy_workflow, planned, read_config, snakemake, write_config
 
+from incline.calibration import sensitivity as sensitivity_map
+
 HERE = Path(__file__).parent
 
 
@@ -57,8 +59,53 @@ def test_tiny_sensitivity_end_to_end(tmp_path):
     assert "Nothing to be done" in snakemake(workdir, "-n", "sensitivity").output
 
 
-def test_the_gauss_newton_calibration_plans_the_map_then_its_step(workflow_copy):
-    """`snakemake -n calibrate_gauss_newton`: the map's jobs, then the one step that reads its Jacobian."""
-    jobs = planned(workflow_copy, "calibrate_gauss_newton")
-    assert ("calibrate_gauss_newton", "results/calibration/gauss_newton.yaml") in jobs
-    assert ("sensitivity_gather", "results/sensitivity/jacobian.nc") in jobs
+def test_calibrate_plans_the_first_iteration_s_map_then_its_step_and_the_result(workflow_copy):
+    """`snakemake -n calibrate`: iteration 0's map of the protocol's parameters (one point per arm), the
+    verdict on its point and the step (checkpoints), and the result; later iterations wait on the
+    checkpoints. None of it is in `rule all`."""
+    config = read_config(workflow_copy)
+    protocol = config["calibration"]["gauss_newton"]
+    jobs = planned(workflow_copy, "calibrate")
+    points = {out for rule, out in jobs if rule == "calibration_map_point"}
+    specs = config["sensitivity"]["parameters"]
+    sens = {name: specs[name] for name in protocol["parameters"]}
+    arms = sum(len(a) for a in sensitivity_map.parameters({**config, "sensitivity": {**config["sensitivity"],
+                                                                                  "parameters": sens}}).values())
+    assert len(points) == 1 + arms
+    assert all(p.startswith("results/calibration/gauss_newton/iter0/points/") for p in points)
+    assert ("calibration_check", "results/calibration/gauss_newton/iter0/check.yaml") in jobs
+    assert ("calibration_step", "results/calibration/gauss_newton/iter0/step.yaml") in jobs
+    assert ("calibration_result", "results/calibration/gauss_newton/result.yaml") in jobs
+    assert not {rule for rule, _ in planned(workflow_copy)} & {"calibration_map_point", "calibration_step",
+                                                               "calibration_check"}
+
+
+@pytest.mark.slow
+def test_tiny_calibration_iterates_to_a_result(tmp_path):
+    """Two Gauss–Newton iterations on the tiny map: each iteration's map and step, the check of the last
+    proposal, and a result that adopts the best simulated point; a rerun has nothing to do."""
+    workdir = copy_workflow(tmp_path / "wf")
+    config = yaml.safe_load((HERE / "tiny.yaml").read_text())
+    config.update(yaml.safe_load((HERE / "tiny_sensitivity.yaml").read_text()))
+    config.update(yaml.safe_load((HERE / "tiny_calibration.yaml").read_text()))
+    protocol = yaml.safe_load((HERE / "tiny_gauss_newton.yaml").read_text())
+    config["calibration"].update(protocol["calibration"])
+    config["sensitivity"]["metrics"] = protocol["sensitivity"]["metrics"]
+    write_config(workdir, config)
+    snakemake(workdir, "--cores", "2", "calibrate")
+    out = workdir / "results" / "calibration" / "gauss_newton"
+    result = yaml.safe_load((out / "result.yaml").read_text())
+    n = result["steps"]
+    assert 1 <= n <= 2 and len(result["path"]) == n + 1
+    for k in range(n):
+        assert (out / f"iter{k}" / "step.yaml").exists() and (out / f"iter{k}" / "check.yaml").exists()
+    assert (out / f"iter{n}" / "check.yaml").exists() and (out / "iter0" / "jacobian.nc").exists()
+    if n == 2:   # the second step is taken from the first proposal's map if it was accepted, else from the start's
+        step1 = yaml.safe_load((out / "iter1" / "step.yaml").read_text())
+        check1 = yaml.safe_load((out / "iter1" / "check.yaml").read_text())
+        assert step1["centre"] == (1 if check1["accepted"] else 0)
+        assert step1["damping"] == (1.0 if check1["accepted"] else 0.5)
+    losses = [v["loss_simulated"] for v in result["path"]]
+    assert result["loss_adopted"] == min(losses)
+    assert set(result["rows"]) == set(config["sensitivity"]["metrics"])
+    assert "Nothing to be done" in snakemake(workdir, "-n", "calibrate").output

@@ -1,8 +1,10 @@
-# The calibration (docs/calibration.md): `snakemake calibrate` iterates Gauss-Newton steps on sensitivity maps of
-# the protocol's parameters and rows (config calibration.gauss_newton). Iteration k maps the point x_k (iteration
-# 0: the config's own point; k > 0: step k-1's proposal, read through the checkpoint), steps to x_{k+1}, and the
-# search stops at convergence or after `iterations`; the last proposal is simulated once more and result.yaml
-# names the visited point with the lowest simulated loss. Not part of `rule all`: a person adopts the result.
+# The calibration (docs/calibration.md): `snakemake calibrate`, damped Gauss-Newton with backtracking on sensitivity
+# maps of the protocol's parameters and rows (config calibration.gauss_newton). Iteration k simulates its point
+# (iteration 0: the config's own; k > 0: step k-1's proposal, read through that checkpoint) and judges it (the
+# calibration_check checkpoint): accepted, it becomes the centre and is mapped; rejected, the centre stays and the
+# step's damping halves. Step k is taken from the centre's map. The search stops at convergence or after
+# `iterations` steps; the last proposal is judged too and result.yaml names the last centre. Not part of
+# `rule all`: a person adopts the result.
 import yaml
 
 from incline.calibration import gauss_newton
@@ -49,15 +51,29 @@ def gn_points(w):
     return [f"{GN_DIR}/iter{w.iteration}/points/{name}.nc" for name in sensitivity_map.points(gn_config(w.iteration))]
 
 
+def gn_centre_map(w):
+    """The map step k is taken from: the centre's, as the verdict on iteration k's point names it (the
+    start is always the first centre, so iteration 0's map is planned before anything runs)."""
+    if int(w.iteration) == 0:
+        return f"{GN_DIR}/iter0/jacobian.nc"
+    verdict = checkpoints.calibration_check.get(iteration=w.iteration).output.check
+    return f"{GN_DIR}/iter{yaml.safe_load(open(verdict).read())['centre']}/jacobian.nc"
+
+
+def gn_previous_check(w):
+    k = int(w.iteration)
+    return {} if k == 0 else {"previous": f"{GN_DIR}/iter{k - 1}/check.yaml"}
+
+
 def gn_iterations(w):
-    """Each iteration's step until one has converged or the protocol's count is reached, and the check of
-    the last proposal (iteration K+1's base point)."""
+    """Each iteration's step until one has converged or the protocol's count is reached, and the verdict
+    on every iteration's point, the last proposal's included."""
     steps = []
     for k in range(int(GAUSS_NEWTON["iterations"])):
         steps.append(checkpoints.calibration_step.get(iteration=str(k)).output.step)
         if yaml.safe_load(open(steps[-1]).read())["converged"]:
             break
-    return {"steps": steps, "check": f"{GN_DIR}/iter{len(steps)}/points/{sensitivity_map.BASE}.nc"}
+    return {"steps": steps, "checks": [f"{GN_DIR}/iter{k}/check.yaml" for k in range(len(steps) + 1)]}
 
 
 use rule sensitivity_bed as calibration_map_bed with:
@@ -109,9 +125,32 @@ use rule sensitivity_gather as calibration_map_gather with:
         sensitivity=lambda w: plain(sensitivity_map.gather_settings(gn_config(w.iteration))),
 
 
+checkpoint calibration_check:
+    input:
+        unpack(gn_previous_check),
+        point=f"{GN_DIR}/iter{{iteration}}/points/{sensitivity_map.BASE}.nc",
+        code=code("stages.calibration_check"),
+    output:
+        check=f"{GN_DIR}/iter{{iteration}}/check.yaml",
+    log:
+        "logs/calibration/iter{iteration}/check.log",
+    wildcard_constraints:
+        iteration=r"\d+",
+    threads: 1
+    resources:
+        mem_mb=1000,
+        runtime=10,
+    params:
+        protocol=plain(GAUSS_NEWTON),
+        iteration=lambda w: int(w.iteration),
+    script:
+        "../scripts/calibration_check.py"
+
+
 checkpoint calibration_step:
     input:
-        jacobian=f"{GN_DIR}/iter{{iteration}}/jacobian.nc",
+        jacobian=gn_centre_map,
+        check=f"{GN_DIR}/iter{{iteration}}/check.yaml",
         code=code("stages.calibration_step"),
     output:
         step=f"{GN_DIR}/iter{{iteration}}/step.yaml",

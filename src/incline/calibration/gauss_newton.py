@@ -1,6 +1,6 @@
 """The calibration's continuous search: a Gauss–Newton step on the sensitivity map's Jacobian.
 
-Public: jacobian, step, parameter_values, step_bounds, residuals, loss, converged, map_config, check.
+Public: jacobian, step, parameter_values, step_bounds, residuals, loss, converged, judge, map_config, check.
 The map (`snakemake sensitivity`, results/sensitivity/jacobian.nc) gives, for every scorecard row, its
 value f0 at the default point and its change per step of each parameter, measured with common random
 numbers. With targets y and scales σ fixed beforehand (config `calibration.gauss_newton`), the step Δ
@@ -11,10 +11,13 @@ from the targets' σ; carried through J it is the band every other row of the ma
 f0 + J Δ ± sqrt(diag(J C Jᵀ)).
 The linearisation is only as good as the map's steps are small; a proposal is checked by simulating it.
 
-The search iterates (`snakemake calibrate`): iteration k maps the protocol's parameters and rows at the
-point x_k (map_config), takes the step to x_{k+1}, and stops when the step has converged (converged)
-or after the protocol's number of iterations; x_{k+1} is then simulated once more, and the adopted point
-is the simulated one with the lowest loss, never an unverified prediction.
+The search iterates (`snakemake calibrate`) as damped Gauss–Newton with backtracking: the step from
+the centre's map, times the damping factor (1 after a point is accepted), proposes a point; the point is
+simulated (the base point of the next map) and judged (judge): accepted if it lowers the centre's
+simulated loss, when it becomes the centre and is mapped; rejected otherwise, when the centre stays and
+the next proposal is the same step with the factor halved. The search stops when the full step has
+converged (converged) or after the protocol's number of steps; the last proposal is simulated and
+judged too, so the adopted point (the last centre) is always a simulated one, never a prediction.
 """
 import copy
 import math
@@ -38,12 +41,13 @@ def jacobian(ds, rows, parameters):
     return f0, J
 
 
-def step(ds, targets, parameters, bounds):
+def step(ds, targets, parameters, bounds, damping=1.0):
     """The Gauss–Newton step from the map ds for targets {row: {target, sigma, log}} and parameters
-    (their map steps; bounds {parameter: (low, high)} in steps, None for open).
+    (their map steps; bounds {parameter: (low, high)} in steps, None for open), times damping.
 
-    Returns a dict: delta (steps), covariance, loss_before, loss_predicted, and for every row of the
-    map its predicted value and band (a row the map could not resolve for some parameter: NaN).
+    Returns a dict: delta (the damped step, in map steps), delta_full, covariance, loss_before,
+    loss_predicted (at delta), loss_predicted_full, and for every row of the map its predicted value at
+    delta and band (a row the map could not resolve for some parameter: NaN).
     """
     rows = list(targets)
     f0, J = jacobian(ds, rows, parameters)
@@ -63,15 +67,16 @@ def step(ds, targets, parameters, bounds):
     lo = np.array([-np.inf if bounds.get(p, (None, None))[0] is None else bounds[p][0] for p in parameters])
     hi = np.array([np.inf if bounds.get(p, (None, None))[1] is None else bounds[p][1] for p in parameters])
     fit = lsq_linear(A, -residual0, bounds=(lo, hi), method="bvls")
-    delta = fit.x
+    delta = damping * fit.x
     covariance = np.linalg.pinv(A.T @ A)
     all_rows = [str(r) for r in ds["row"].values]
     g0, G = jacobian(ds, all_rows, parameters)
     band = np.sqrt(np.einsum("ij,jk,ik->i", G, covariance, G))
     return {
-        "rows": rows, "parameters": list(parameters), "delta": delta, "covariance": covariance,
-        "loss_before": float(residual0 @ residual0),
+        "rows": rows, "parameters": list(parameters), "delta": delta, "delta_full": fit.x,
+        "covariance": covariance, "loss_before": float(residual0 @ residual0),
         "loss_predicted": float(np.sum((residual0 + A @ delta) ** 2)),
+        "loss_predicted_full": float(np.sum((residual0 + A @ fit.x) ** 2)),
         "predicted": dict(zip(all_rows, g0 + G @ delta, strict=True)),
         "band": dict(zip(all_rows, band, strict=True)),
     }
@@ -101,7 +106,7 @@ def _steps_to(kind, x0, h, value):
 
 
 def step_bounds(protocol_bounds, specs, parameters):
-    """{parameter: (low, high)} in map steps: the protocol's bounds on one step (a trust region, None
+    """{parameter: (low, high)} in map steps: the protocol's bounds on one step (None
     for open) narrowed by each stepped path's own `bounds` in config units (holes ≥ 0, jitter ≥ 0).
 
     specs: config `sensitivity.parameters`, with each path's value at the map's point in `x0`.
@@ -148,10 +153,25 @@ def loss(values, targets, missing_penalty):
 
 
 def converged(out, min_gain):
-    """Whether a step changes nothing the targets can resolve: the linearised loss falls by less than
-    min_gain, or every parameter moves by less than its own 1σ."""
+    """Whether the full (undamped) step changes nothing the targets can resolve: the linearised loss
+    falls by less than min_gain, or every parameter moves by less than its own 1σ."""
     sd = np.sqrt(np.diag(out["covariance"]))
-    return bool(out["loss_before"] - out["loss_predicted"] < min_gain or np.all(np.abs(out["delta"]) <= sd))
+    return bool(out["loss_before"] - out["loss_predicted_full"] < min_gain
+                or np.all(np.abs(out["delta_full"]) <= sd))
+
+
+def judge(iteration, loss_here, previous=None):
+    """The verdict on iteration k's point, simulated with loss loss_here, given the verdict on k − 1
+    (None for the start, which is the first centre): the centre, its loss, and the damping of the next
+    step (1 from a new centre, halved after each rejection)."""
+    if previous is None:
+        return {"iteration": iteration, "loss": loss_here, "accepted": True, "centre": iteration,
+                "centre_loss": loss_here, "damping": 1.0}
+    accepted = bool(loss_here < previous["centre_loss"])
+    return {"iteration": iteration, "loss": loss_here, "accepted": accepted,
+            "centre": iteration if accepted else previous["centre"],
+            "centre_loss": loss_here if accepted else previous["centre_loss"],
+            "damping": 1.0 if accepted else previous["damping"] / 2}
 
 
 def map_config(config, values=None):

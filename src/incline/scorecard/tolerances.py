@@ -36,11 +36,14 @@ TOLERANCES = {
 # θ_AB(10.3 mm) = 2.5° as the calibration protocol states it: trapped at 2°, moving at 2.75°.
 THETA_AB_BRACKET = {"D_mm": 10.3, "trapped_deg": 2.0, "moving_deg": 2.75}
 
-# The calibration targets: θ_T(2 mm) = 4.6°, θ_AB(10.3 mm) = 2.5° (its row and its bracket), and
-# K(10.3 mm) = 0.5 m/s² (Table I, and the same K as Sec. IV.B's 50 cm/s² example).
+# The calibration targets: wave 2's θ_T(2 mm) = 4.6°, θ_AB(10.3 mm) = 2.5° (its row and its bracket),
+# and K(10.3 mm) = 0.5 m/s² (Table I, and the same K as Sec. IV.B's 50 cm/s² example); wave 3's
+# (config calibration.gauss_newton.targets) θ_AB(3 mm) = 4.4° and α(5°, 2 mm) = 0.5 cm⁻¹.
 CALIBRATION_TARGETS = frozenset({
     "fig02.theta_T.D2",
     "fig04.theta_AB.D10.3",
+    "fig04.theta_AB.D3",
+    "fig01.alpha.theta5",
     "fig04.trapped.D10.3.theta2",
     "fig04.moving.D10.3.theta2.75",
     "table1.K.D10.3",

@@ -1,54 +1,45 @@
-"""Stage calibration_result: the iterated Gauss–Newton search's outcome, from its steps and its last check.
+"""Stage calibration_result: the calibration's outcome, from its steps and the verdicts on its points.
 
-inputs: steps (each iteration's step YAML, in order), check (the sensitivity-point file simulated at the
-last step's proposal); outputs: result (YAML); params: protocol (config `calibration.gauss_newton`).
-Every point the search visited has a simulated loss (an iteration's map point, or the check); the one
-with the lowest is adopted, with the last step's σ and bands.
+inputs: steps (each iteration's step YAML, in order), checks (the verdict on each iteration's point, the
+start's first and the last proposal's last); outputs: result (YAML); params: protocol (config
+`calibration.gauss_newton`).
+The adopted point is the last centre: the simulated point with the lowest loss. Its σ and the bands of
+its rows come from the last step taken from it, or where it is the last proposal, from the step that
+proposed it (the covariance of the fit there).
 """
-import math
-
 import yaml
 
 from incline import output
-from incline.calibration import gauss_newton
-from incline.inputs import load_netcdf
 from incline.stages._job import paths, stage
 
 
 @stage
 def run(inputs, outputs, params, log):
     protocol = params["protocol"]
-    targets, penalty = protocol["targets"], float(protocol.get("missing_penalty", 100))
     steps = [yaml.safe_load(open(path).read()) for path in paths(inputs["steps"])]
-    check = load_netcdf(inputs["check"], "sensitivity point")
-    visited = [{"iteration": s["iteration"], "at": s["at"], "loss_simulated": s["loss_at_point"],
-                "rows": {r: v["at_point"] for r, v in s["predicted"].items()}} for s in steps]
-    rows = {r: _num(float(check[r].values)) for r in steps[-1]["predicted"] if r in check}
-    visited.append({"iteration": steps[-1]["iteration"] + 1, "at": steps[-1]["values"],
-                    "loss_simulated": gauss_newton.loss(rows, targets, penalty), "rows": rows})
-    best = min(visited, key=lambda v: (v["loss_simulated"], v["iteration"]))
-    last = steps[-1]
+    checks = [yaml.safe_load(open(path).read()) for path in paths(inputs["checks"])]
+    centre = checks[-1]["centre"]
+    at = [steps[0]["at"]] + [s["values"] for s in steps]          # the point of iteration k
+    fit = ([s for s in steps if s["centre"] == centre] or steps)[-1]   # the last proposal accepted: its own step
     result = {
-        "converged": bool(last["converged"]),
-        "iterations": len(steps),
-        "adopted_iteration": best["iteration"],
-        "adopted": best["at"],
-        "loss_adopted": best["loss_simulated"],
-        "sigma": last["sigma_values"],
-        "path": [{"iteration": v["iteration"], "loss_simulated": v["loss_simulated"],
-                  "loss_predicted_next": steps[i]["loss_predicted"] if i < len(steps) else None,
-                  "at": v["at"]} for i, v in enumerate(visited)],
-        "rows": {r: {"simulated": best["rows"].get(r), "band": last["predicted"][r]["band"],
-                     "paper": last["predicted"][r]["paper"], "tolerance": last["predicted"][r]["tolerance"],
-                     "role": "calibration" if r in targets else "validation"}
-                 for r in last["predicted"]},
+        "converged": bool(steps[-1]["converged"]),
+        "steps": len(steps),
+        "adopted_iteration": centre,
+        "adopted": at[centre],
+        "loss_adopted": checks[-1]["centre_loss"],
+        "sigma": fit["sigma_values"],
+        "path": [{"iteration": c["iteration"], "loss_simulated": c["loss"], "accepted": c["accepted"],
+                  "damping": steps[k]["damping"] if k < len(steps) else None,
+                  "loss_predicted_next": steps[k]["loss_predicted"] if k < len(steps) else None,
+                  "step_from": steps[k]["centre"] if k < len(steps) else None, "at": at[k]}
+                 for k, c in enumerate(checks)],
+        "rows": {r: {"simulated": checks[centre]["rows"].get(r), "band": v["band"], "paper": v["paper"],
+                     "tolerance": v["tolerance"],
+                     "role": "calibration" if r in protocol["targets"] else "validation"}
+                 for r, v in fit["predicted"].items()},
         "protocol": protocol,
     }
     output.write_text(outputs["result"], yaml.safe_dump(result, sort_keys=False))
-    log.info("calibration: %d iterations (%s), adopted iteration %d, loss %.3g; path %s", len(steps),
-             "converged" if result["converged"] else "not converged", best["iteration"], best["loss_simulated"],
-             " -> ".join(f"{v['loss_simulated']:.3g}" for v in visited))
-
-
-def _num(x):
-    return None if not math.isfinite(x) else float(x)
+    log.info("calibration: %d steps (%s), adopted iteration %d, loss %.3g; losses %s", len(steps),
+             "converged" if result["converged"] else "not converged", centre, result["loss_adopted"],
+             " -> ".join(f"{c['loss']:.3g}{'' if c['accepted'] else ' (rejected)'}" for c in checks))
