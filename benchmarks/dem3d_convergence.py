@@ -3,6 +3,7 @@
 Run:  python benchmarks/dem3d_convergence.py [--balls 200] [--theta 2.0] [--D 2e-3] [--Xi 0.002]
                                             [--radii-mm 0.20 0.25] [--jitter-mm 0] [--t-c 5e-5]
                                             [--mu-roll 0] [--e-n 0.6] [--t-hold 0] [--dt-per-t-c 0.02]
+                                            [--holes-per-cm2 0] [--hole-radius-mm 0.8]
 Three batches at one reference point on a sand bed (beds.generate: r 0.20–0.25 mm by default, fraction
 0.8, 0.3 m × 0.02 m, seed 1): the candidate t_c and dt = t_c × dt_per_t_c, t_c halved (dt following it),
 and dt halved (t_c kept). The largest t_c whose results cannot be told from t_c/2 at a campaign's ball count
@@ -34,9 +35,12 @@ def main():
     ap.add_argument("--e-n", type=float, default=0.6)
     ap.add_argument("--t-hold", type=float, default=0.0)
     ap.add_argument("--dt-per-t-c", type=float, default=0.02)
+    ap.add_argument("--holes-per-cm2", type=float, default=0.0)
+    ap.add_argument("--hole-radius-mm", type=float, default=0.8)
     args = ap.parse_args()
     r_min, r_max = (r / 1000 for r in args.radii_mm)
-    bed = beds.generate(0.3, 0.02, r_min, r_max, 0.8, 1, height_jitter=args.jitter_mm / 1000)
+    bed = beds.generate(0.3, 0.02, r_min, r_max, 0.8, 1, height_jitter=args.jitter_mm / 1000,
+                        holes_per_cm2=args.holes_per_cm2, hole_radius=args.hole_radius_mm / 1000)
     V = launch.speed_from_runup(args.Xi, args.theta)
     physics = dict(t_max=20.0, mu_roll=args.mu_roll, e_n=args.e_n, t_hold=args.t_hold)
     f = args.dt_per_t_c
@@ -50,7 +54,7 @@ def main():
     }
     print(f"# D={args.D * 1e3:g} mm, theta={args.theta:g} deg, X_i={args.Xi * 100:g} cm, "
           f"V_i={V * 100:.2f} cm/s, {args.balls} balls per batch, sand bed {bed.sizes['grain']} grains, "
-          f"mu_roll={args.mu_roll:g}, e_n={args.e_n:g}")
+          f"mu_roll={args.mu_roll:g}, e_n={args.e_n:g}, holes {args.holes_per_cm2:g}/cm2 of {args.hole_radius_mm:g} mm")
     samples = {}
     for i, (name, params) in enumerate(variants.items()):
         t0 = time.process_time()

@@ -1,5 +1,5 @@
 # A Gauss-Newton protocol for tiny.yaml + tiny_sensitivity.yaml: two rows every point measures (all the
-# 2 mm balls trapped at 2 deg, their peak; the 5 mm ball's trapped fraction), both map parameters, two iterations.
+# 2 mm balls trapped at 2 deg, their peak; the 5 mm ball's trapped fraction), one map parameter, two steps.
 sensitivity:
   metrics:
     tiny.peak.D2: {kind: peak, D_mm: 2, theta_deg: 2, Xi_cm: 0.2, n_balls: 8}
@@ -13,5 +13,4 @@ calibration:
       tiny.peak.D2: {target: 2.0, sigma: 0.5}
     parameters:
       e_n: [-1, 1]
-      height_jitter: [-1, 1]
     band_rows: [tiny.trapped.D5]
