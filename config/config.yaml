@@ -7,25 +7,27 @@ beds:
   sand:            # the experiments' surface: glued sand grains (paper: r 0.20-0.25 mm), compacity 0.8
     length_cm: 50
     width_cm: 2
-    # Calibrated in two steps (docs/calibration.md). Wave 2 (`snakemake --cores 2 calibrate`, 2026-12-16 08:21 UTC,
-    # commit de3d225, 26 points, best loss 0.50): the glue layer as EPSD rolling resistance (mu_roll 0.04, the
-    # ball's lever) and a low restitution (e_n 0.3). Wave 3 (`snakemake --cores 2 calibrate_gauss_newton`, one
-    # Gauss-Newton step on the sensitivity map of 2026-12-17 12:30 UTC at commit 1b0630c, six targets fixed in
-    # calibration.gauss_newton; the step simulated with the map's seeds: loss 15.5 -> 5.6, theta_T(2 mm) 5.09,
-    # theta_AB(10.3 mm) 2.63 deg, K(10.3 mm) 0.40 m/s2, theta_AB(3 mm) 4.63 deg, alpha(5 deg) 0.28 /cm):
-    # a wider radius spread than the paper's nominal 0.20-0.25 mm (+-0.0095 mm +- 0.006) and sparse holes
-    # (0.79 +- 1.05 per cm2 of radius 0.8 mm, ~1.6% of the grains: the paper's "occasional big defect").
-    r_min_mm: 0.1905
-    r_max_mm: 0.2595
+    # Calibrated in two waves (docs/calibration.md). Wave 2 (`snakemake --cores 2 calibrate_grid`, 2026-12-16 08:21
+    # UTC, commit de3d225, 26 points, best loss 0.50): the glue layer as EPSD rolling resistance (mu_roll 0.04, the
+    # ball's lever) and a low restitution (e_n 0.3). Wave 3 (`snakemake --cores 2 calibrate`, damped Gauss-Newton on
+    # sensitivity maps, six targets fixed in calibration.gauss_newton; run 2026-12-17 14:39-15:04 UTC at commit
+    # a197130, from the first step's point (holes 0.794/cm2, r 0.1905-0.2595 mm): losses 3.46 -> 13.5 (rejected)
+    # -> 2.70 -> 18.9 (rejected), converged (the last full step within 1 sigma); adopted iteration 2, its simulated
+    # values verbatim: theta_T(2 mm) 4.90, theta_AB(10.3 mm) 2.63 deg, K(10.3 mm) 0.41 m/s2, theta_AB(3 mm) 4.10 deg,
+    # alpha(5 deg) 0.36 /cm. 1 sigma: holes +-2.8/cm2, r +-0.025 mm, jitter +-0.065 mm, mu_roll +-0.0006):
+    # the paper's radius spread within 0.005 mm, glue depth varying by 0.05 mm, and sparse holes (1.83 per cm2 of
+    # radius 0.8 mm, ~3.6% of the grains: the paper's "occasional big defect").
+    r_min_mm: 0.1951890077103067
+    r_max_mm: 0.2548109922896933
     fraction: 0.80
-    height_jitter_mm: 0.0
+    height_jitter_mm: 0.05
     seed: 1
     # holes: base grains whose centres lie in random disks (Poisson centres at this density) are removed
-    holes_per_cm2: 0.794
+    holes_per_cm2: 1.828345788952289
     hole_radius_mm: 0.8
     contact:
       roll_lever: ball
-      mu_roll: 0.04
+      mu_roll: 0.040000744501712954
       e_n: 0.3
   sand_spheres:    # the paper's grain sizes as they are: the 2D model's line (Fig. 3) and a smooth-bed reference
     length_cm: 50

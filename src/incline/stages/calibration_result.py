@@ -25,13 +25,13 @@ def run(inputs, outputs, params, log):
         "converged": bool(steps[-1]["converged"]),
         "steps": len(steps),
         "adopted_iteration": centre,
-        "adopted": at[centre],
+        "adopted": dict(at[centre]),
         "loss_adopted": checks[-1]["centre_loss"],
         "sigma": fit["sigma_values"],
         "path": [{"iteration": c["iteration"], "loss_simulated": c["loss"], "accepted": c["accepted"],
                   "damping": steps[k]["damping"] if k < len(steps) else None,
                   "loss_predicted_next": steps[k]["loss_predicted"] if k < len(steps) else None,
-                  "step_from": steps[k]["centre"] if k < len(steps) else None, "at": at[k]}
+                  "step_from": steps[k]["centre"] if k < len(steps) else None, "at": dict(at[k])}
                  for k, c in enumerate(checks)],
         "rows": {r: {"simulated": checks[centre]["rows"].get(r), "band": v["band"], "paper": v["paper"],
                      "tolerance": v["tolerance"],
