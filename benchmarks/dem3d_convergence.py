@@ -3,7 +3,7 @@
 Run:  python benchmarks/dem3d_convergence.py [--balls 200] [--theta 2.0] [--D 2e-3] [--Xi 0.002]
                                             [--radii-mm 0.20 0.25] [--jitter-mm 0] [--t-c 5e-5]
                                             [--mu-roll 0] [--e-n 0.6] [--t-hold 0] [--dt-per-t-c 0.02]
-                                            [--holes-per-cm2 0] [--hole-radius-mm 0.8]
+                                            [--holes-per-cm2 0] [--hole-radius-mm 0.8] [--seed 100]
 Three batches at one reference point on a sand bed (beds.generate: r 0.20–0.25 mm by default, fraction
 0.8, 0.3 m × 0.02 m, seed 1): the candidate t_c and dt = t_c × dt_per_t_c, t_c halved (dt following it),
 and dt halved (t_c kept). The largest t_c whose results cannot be told from t_c/2 at a campaign's ball count
@@ -37,6 +37,7 @@ def main():
     ap.add_argument("--dt-per-t-c", type=float, default=0.02)
     ap.add_argument("--holes-per-cm2", type=float, default=0.0)
     ap.add_argument("--hole-radius-mm", type=float, default=0.8)
+    ap.add_argument("--seed", type=int, default=100, help="batch i draws its balls from SeedSequence(seed + i)")
     args = ap.parse_args()
     r_min, r_max = (r / 1000 for r in args.radii_mm)
     bed = beds.generate(0.3, 0.02, r_min, r_max, 0.8, 1, height_jitter=args.jitter_mm / 1000,
@@ -58,7 +59,7 @@ def main():
     samples = {}
     for i, (name, params) in enumerate(variants.items()):
         t0 = time.process_time()
-        ds = dem3d.run_batch(bed, args.D, args.theta, V, args.balls, np.random.SeedSequence(100 + i), params)
+        ds = dem3d.run_batch(bed, args.D, args.theta, V, args.balls, np.random.SeedSequence(args.seed + i), params)
         L = ds.stop_distance.values
         fates = np.bincount(ds.status.values, minlength=4).tolist()
         samples[name] = L
