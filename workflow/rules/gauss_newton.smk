@@ -43,11 +43,16 @@ def gn_bed(w):
     return f"{GN_DIR}/iter{w.iteration}/beds/{calibration_candidates.bed_id(cfg, gn_candidate(w))}.nc"
 
 
-def gn_points(w):
+def gn_protocol():
     if not GAUSS_NEWTON:
         raise WorkflowError(
             "`calibrate` needs a `calibration.gauss_newton` section in the config (docs/calibration.md)"
         )
+    return GAUSS_NEWTON
+
+
+def gn_points(w):
+    gn_protocol()
     return [f"{GN_DIR}/iter{w.iteration}/points/{name}.nc" for name in sensitivity_map.points(gn_config(w.iteration))]
 
 
@@ -69,7 +74,7 @@ def gn_iterations(w):
     """Each iteration's step until one has converged or the protocol's count is reached, and the verdict
     on every iteration's point, the last proposal's included."""
     steps = []
-    for k in range(int(GAUSS_NEWTON["iterations"])):
+    for k in range(int(gn_protocol()["iterations"])):
         steps.append(checkpoints.calibration_step.get(iteration=str(k)).output.step)
         if yaml.safe_load(open(steps[-1]).read())["converged"]:
             break
