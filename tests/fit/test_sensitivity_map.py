@@ -33,8 +33,11 @@ def test_steps_about_the_default_point(config):
     mean = 0.5 * (config["beds"]["sand"]["r_min_mm"] + config["beds"]["sand"]["r_max_mm"])
     assert 0.5 * (up["beds.sand.r_min_mm"] + up["beds.sand.r_max_mm"]) == pytest.approx(mean)
     assert up["beds.sand.r_max_mm"] - up["beds.sand.r_min_mm"] > 0.05
-    assert set(p["holes"]) == {"up"} and set(p["height_jitter"]) == {"up"}
-    holes = config["beds"]["sand"].get("holes_per_cm2", 0.0)     # below one step: the down arm leaves bounds
+    # an arm is dropped exactly where it would leave the parameter's bounds (holes and jitter ≥ 0)
+    jitter = config["beds"]["sand"]["height_jitter_mm"]
+    assert set(p["height_jitter"]) == ({"up"} if jitter < 0.05 else {"down", "up"})
+    holes = config["beds"]["sand"].get("holes_per_cm2", 0.0)
+    assert holes < 2.0 and set(p["holes"]) == {"up"}             # below one step: the down arm leaves bounds
     assert dict(p["holes"]["up"].values) == pytest.approx({"beds.sand.holes_per_cm2": holes + 2.0,
                                                            "beds.sand.hole_radius_mm": 0.8})
 

@@ -17,7 +17,7 @@ def test_dry_run_plans_the_map_and_rule_all_does_not(workflow_copy):
     config = read_config(workflow_copy)
     jobs = planned(workflow_copy, "sensitivity")
     points = {out for rule, out in jobs if rule == "sensitivity_point"}
-    arms = sum(2 - ("bounds" in p) for p in config["sensitivity"]["parameters"].values())
+    arms = sum(len(a) for a in sensitivity_map.parameters(config).values())
     assert len(points) == 1 + arms
     assert "results/sensitivity/points/base.nc" in points and "results/sensitivity/points/holes__up.nc" in points
     assert {rule for rule, _ in jobs} == {"sensitivity_bed", "sensitivity_point", "sensitivity_gather",
