@@ -51,7 +51,6 @@ def step(ds, targets, parameters, bounds, damping=1.0):
     """
     rows = list(targets)
     f0, J = jacobian(ds, rows, parameters)
-    y = np.array([targets[r]["target"] for r in rows], dtype=float)
     sigma = np.array([targets[r]["sigma"] for r in rows], dtype=float)
     log = np.array([bool(targets[r].get("log", False)) for r in rows])
     if not np.all(np.isfinite(f0)):
@@ -60,9 +59,9 @@ def step(ds, targets, parameters, bounds, damping=1.0):
     if not np.all(np.isfinite(J)):
         bad = [(rows[i], parameters[k]) for i, k in zip(*np.nonzero(~np.isfinite(J)), strict=True)]
         raise ValueError(f"the map has no change for {bad}")
-    # a log row scores ln f with σ a factor: residual ln(f0/y)/ln σ, slope J/(f0 ln σ)
+    # a log row scores ln f with σ a factor: residual ln(f0/y)/ln σ (residuals), slope J/(f0 ln σ)
     scale = np.where(log, np.log(np.where(log, sigma, np.e)), sigma)
-    residual0 = np.array([math.log(f / t) if lg else f - t for f, t, lg in zip(f0, y, log, strict=True)]) / scale
+    residual0 = np.array(list(residuals(dict(zip(rows, f0, strict=True)), targets).values()))
     A = np.array([J[i] / f0[i] if log[i] else J[i] for i in range(len(rows))]) / scale[:, None]
     lo = np.array([-np.inf if bounds.get(p, (None, None))[0] is None else bounds[p][0] for p in parameters])
     hi = np.array([np.inf if bounds.get(p, (None, None))[1] is None else bounds[p][1] for p in parameters])
