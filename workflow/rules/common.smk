@@ -56,9 +56,8 @@ rule code_stamp:
         "logs/code/{modules}.log",
     wildcard_constraints:
         modules=r"[A-Za-z0-9_.+]+",
-    run:
-        deps.write_stamp(input, output[0])
-        Path(log[0]).write_text(f"{len(input)} source files digested into {output[0]}\n")
+    script:
+        "../scripts/code_stamp.py"
 
 
 def plain(value):
