@@ -42,6 +42,28 @@ def test_steps_about_the_default_point(config):
                                                            "beds.sand.hole_radius_mm": 0.8})
 
 
+def test_an_integer_setting_steps_to_integers_and_a_fractional_step_fails_the_schema(config):
+    """A bed's seed as a parameter (config/realisations.yaml): its arms are other draws of the bed, ints the
+    bed generator accepts; a step that lands between integers is a float the schema's integer rule rejects
+    before any job. A float setting written as an integer (jitter 0) still steps to floats."""
+    import jsonschema
+
+    schema = yaml.safe_load((ROOT / "workflow" / "schemas" / "config.schema.yaml").read_text())
+    config["beds"]["sand"].update(seed=1, height_jitter_mm=0)
+    config["sensitivity"]["parameters"] = {
+        "seed": {"paths": ["beds.sand.seed"], "kind": "absolute", "step": 1, "bounds": [0, None]},
+        "height_jitter": {"paths": ["beds.sand.height_jitter_mm"], "kind": "absolute", "step": 0.05,
+                          "bounds": [0, None]}}
+    p = sensitivity.parameters(config)
+    seeds = [dict(p["seed"][arm].values)["beds.sand.seed"] for arm in ("down", "up")]
+    assert seeds == [0, 2] and all(type(s) is int for s in seeds)
+    assert dict(p["height_jitter"]["up"].values)["beds.sand.height_jitter_mm"] == pytest.approx(0.05)
+    sensitivity.check(config, lambda c: jsonschema.validate(c, schema))
+    config["sensitivity"]["parameters"]["seed"].update(kind="relative", step=0.5)   # seed 1 -> 0.5, 1.5
+    with pytest.raises(grid.ConfigError, match=r"sensitivity point seed__down .*0\.5 is not of type 'integer'"):
+        sensitivity.check(config, lambda c: jsonschema.validate(c, schema))
+
+
 def test_points_are_candidates_seeded_on_the_condition(config):
     """The base point fills unset stepped paths with their defaults; every point runs the same conditions
     with the same seed, so the balls are common random numbers."""

@@ -26,6 +26,21 @@ def test_dry_run_plans_the_map_and_rule_all_does_not(workflow_copy):
                                                                "sensitivity_bed"}
 
 
+def test_the_realisations_overlay_plans_the_default_point_on_other_draws_of_the_bed(workflow_copy):
+    """config/realisations.yaml: its points run on beds that differ from the default's in the seed alone."""
+    targets = [f"results/realisations/points/{p}.nc" for p in ("seed_1__down", "seed_1__up", "seed_2__up",
+                                                                 "seed_3__up")]
+    jobs = planned(workflow_copy, *targets, "--configfile", "config/realisations.yaml")
+    assert {out for rule, out in jobs if rule == "sensitivity_point"} == set(targets)
+    assert len({out for rule, out in jobs if rule == "sensitivity_bed"}) == 4
+    overlay = yaml.safe_load((workflow_copy / "config" / "realisations.yaml").read_text())
+    config = read_config(workflow_copy)
+    config["sensitivity"]["parameters"] = overlay["sensitivity"]["parameters"]
+    seeds = sorted(step["beds.sand.seed"] for arms in sensitivity_map.parameters(config).values()
+                   for step in arms.values())
+    assert seeds == [0, 2, 3, 4]
+
+
 def test_an_unknown_parameter_path_fails_before_any_job(workflow_copy):
     config = read_config(workflow_copy)
     config["sensitivity"]["parameters"]["mu_roll"].update(paths=["beds.sand.contact.mu_rol"], default=0.04)

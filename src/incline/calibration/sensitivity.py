@@ -88,7 +88,10 @@ def arm_values(config, name):
             if not isinstance(x0, (int, float)) or isinstance(x0, bool):
                 raise grid.ConfigError(f"sensitivity.parameters.{name}: {path} has no numeric value in the config "
                                        "and the parameter gives no `default`")
-            values.append((path, _round(stepped(spec["kind"], float(x0), float(spec["step"]), sign * s))))
+            value = _round(stepped(spec["kind"], float(x0), float(spec["step"]), sign * s))
+            # an integer setting (a bed's seed: another draw of the same bed) stays one where the step lands
+            # on an integer; elsewhere the float meets the schema's integer rule, before any job runs
+            values.append((path, int(value) if isinstance(x0, int) and value.is_integer() else value))
         if all(lo <= v <= hi for _, v in values):
             out[arm] = Step(name, arm, tuple(values) + tuple((p, v) for p, v in spec.get("set", {}).items()))
     if not out:
