@@ -36,7 +36,7 @@ def test_the_realisations_overlay_plans_the_default_point_on_other_draws_of_the_
     overlay = yaml.safe_load((workflow_copy / "config" / "realisations.yaml").read_text())
     config = read_config(workflow_copy)
     config["sensitivity"]["parameters"] = overlay["sensitivity"]["parameters"]
-    seeds = sorted(step["beds.sand.seed"] for arms in sensitivity_map.parameters(config).values()
+    seeds = sorted(dict(step.values)["beds.sand.seed"] for arms in sensitivity_map.parameters(config).values()
                    for step in arms.values())
     assert seeds == [0, 2, 3, 4]
 
