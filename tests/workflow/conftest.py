@@ -67,6 +67,46 @@ def write_config(workdir, config):
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
 
 
+# The kernels a job calls (bed relaxation, dem3d, bds2d), on a tiny bed with the tiny config's settings.
+WARM_UP = """
+import numpy as np
+from incline import batches, beds
+bed = beds.generate(0.03, 0.01, 2e-4, 2.5e-4, 0.8, 1)
+dem3d = dict(e_n=0.6, mu=0.13, t_c_s=5e-5, dt_per_t_c=0.02, contact_law="linear", clip_normal_force=True,
+             v_stop_cm_s=0.5, t_rest_s=0.02, t_max_s=0.05)
+batches.simulate("dem3d", bed, 2e-3, 3.5, 2e-3, 0, 1, dem3d, np.random.SeedSequence(0))
+batches.simulate("bds2d", bed, 2e-3, 3.5, 2e-3, 0, 1, dict(e_n=0.6, mu=0.13), np.random.SeedSequence(0))
+"""
+
+
+def _shared_root(tmp_path_factory):
+    """The parent of every pytest-xdist worker's temporary folder (the session's own without xdist)."""
+    root = tmp_path_factory.getbasetemp()
+    return root.parent if os.environ.get("PYTEST_XDIST_WORKER") else root
+
+
+@pytest.fixture(scope="session", autouse=True)
+def warm_kernel_cache(tmp_path_factory):
+    """Compile the jobs' kernels once per session into the checkout's src/__pycache__, before any copy of
+    the workflow is made: every copy then carries the cache and its jobs load the kernels, where on an
+    empty cache (a fresh clone) each job process compiled its own, ~40 CPU-s apiece. A warm cache makes
+    this a 2 s check."""
+    root = _shared_root(tmp_path_factory)
+    with open(root / "kernels_warm.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not (root / "kernels_warm").exists():
+            subprocess.run([sys.executable, "-c", WARM_UP], cwd=ROOT, check=True, timeout=600,
+                           env={**os.environ, "PYTHONPATH": str(ROOT / "src")})
+            (root / "kernels_warm").touch()
+
+
+def pytest_collection_modifyitems(items):
+    """The Slurm run first: it is the suite's longest test (~2.5 min, mostly waiting on the cluster's
+    jobs), and started first its worker's share and the other worker's stealing fill the time beside it,
+    instead of one worker idling at the end while it finishes. The order of the others is kept."""
+    items.sort(key=lambda item: item.get_closest_marker("slurm") is None)
+
+
 @pytest.fixture
 def workflow_copy(tmp_path):
     return copy_workflow(tmp_path / "wf")
@@ -85,9 +125,7 @@ def tiny_finished(tmp_path_factory):
 
     Once per test session, not once per pytest-xdist worker: the workers share the parent of their
     temporary folders, and the first to take the lock runs it there."""
-    root = tmp_path_factory.getbasetemp()
-    if os.environ.get("PYTEST_XDIST_WORKER"):
-        root = root.parent
+    root = _shared_root(tmp_path_factory)
     workdir = root / "tiny_finished" / "wf"
     with open(root / "tiny_finished.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
