@@ -67,15 +67,17 @@ def write_config(workdir, config):
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
 
 
-# The kernels a job calls (bed relaxation, dem3d, bds2d), on a tiny bed with the tiny config's settings.
+# The kernels a job calls (bed relaxation, dem3d, bds2d), through the simulate stage's library calls on
+# the tiny config's sand bed and engine settings, so the cached specialisations are the jobs' own.
 WARM_UP = """
-import numpy as np
-from incline import batches, beds
-bed = beds.generate(0.03, 0.01, 2e-4, 2.5e-4, 0.8, 1)
-dem3d = dict(e_n=0.6, mu=0.13, t_c_s=5e-5, dt_per_t_c=0.02, contact_law="linear", clip_normal_force=True,
-             v_stop_cm_s=0.5, t_rest_s=0.02, t_max_s=0.05)
-batches.simulate("dem3d", bed, 2e-3, 3.5, 2e-3, 0, 1, dem3d, np.random.SeedSequence(0))
-batches.simulate("bds2d", bed, 2e-3, 3.5, 2e-3, 0, 1, dict(e_n=0.6, mu=0.13), np.random.SeedSequence(0))
+import sys, numpy as np, yaml
+from incline import batches, beds, config as grid
+from incline.units import si
+cfg = yaml.safe_load(open(sys.argv[1]))
+bed = beds.generate(**si(grid.bed_geometry(cfg, "sand")))
+for engine in ("dem3d", "bds2d"):
+    batches.simulate(engine, bed, 2e-3, 3.5, 2e-3, 0, 1, grid.engine_settings(cfg, engine, "sand"),
+                     np.random.SeedSequence(0))
 """
 
 
@@ -95,7 +97,7 @@ def warm_kernel_cache(tmp_path_factory):
     with open(root / "kernels_warm.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         if not (root / "kernels_warm").exists():
-            subprocess.run([sys.executable, "-c", WARM_UP], cwd=ROOT, check=True, timeout=600,
+            subprocess.run([sys.executable, "-c", WARM_UP, str(TINY)], cwd=ROOT, check=True, timeout=600,
                            env={**os.environ, "PYTHONPATH": str(ROOT / "src")})
             (root / "kernels_warm").touch()
 
