@@ -6,7 +6,8 @@ batch_size: 50
 beds:
   sand:            # the experiments' surface: glued sand grains (paper: r 0.20-0.25 mm), compacity 0.8
     length_cm: 50
-    width_cm: 2
+    width_cm: 24     # the experiment's surface: wider than its barrier of 20 balls of 10.3 mm (docs/physics.md)
+    barrier_balls: 20
     # Calibrated in two waves (docs/calibration.md). Wave 2 (`snakemake --cores 2 calibrate_grid`, 2026-12-16 08:21
     # UTC, commit de3d225, 26 points, best loss 0.50): the glue layer as EPSD rolling resistance (mu_roll 0.04, the
     # ball's lever) and a low restitution (e_n 0.3). Wave 3 (`snakemake --cores 2 calibrate`, damped Gauss-Newton on
@@ -39,7 +40,8 @@ beds:
     seed: 3
   md:              # the paper's MD surface: 1 mm grains
     length_cm: 50
-    width_cm: 2
+    width_cm: 12     # 20 balls of 5 mm side by side, as on the experiment's barrier (docs/physics.md)
+    barrier_balls: 20
     r_min_mm: 0.5
     r_max_mm: 0.5
     fraction: 0.80

@@ -15,6 +15,7 @@ import numpy as np
 import xarray as xr
 
 from incline import inputs, output
+from incline.constants import HOLES_MAX_PER_CM2
 
 
 def make_bed(x, y, r, z=None, length=None, width=None, seed=-1):
@@ -57,6 +58,8 @@ _MAX_FRACTION = 0.84
 _MARGIN = 1.0e-3
 _MAX_STEPS = 100_000
 _MAX_SECOND_LAYER = 0.3
+# Spawn keys of the seed, one per random stream of a bed (2 and 3 as before the per-grain streams).
+_STREAMS = {"second_layer": 2, "holes": 3, "radius": 4, "position": 5, "height": 6}
 
 
 def _check_positive(name, value):
@@ -77,6 +80,8 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, sec
     relaxed as soft disks at fixed fraction (FIRE with a cell list) until no two grains overlap,
     periodic images included. Grains rest on the base (z = r), each lowered by a uniform draw from
     [0, height_jitter]. Grains are ordered by x. Same arguments, same bed, bit for bit.
+    Every grain's radius, start position and sinking come from its own marks (_draw_grains), so a step
+    of r_min, r_max or height_jitter keeps the draw: only the relaxation re-places the grains.
 
     second_layer_fraction > 0 adds sparse grains on top (see _second_layer): their projected area
     is that share of the strip, each resting on three base grains. The base layer is the one drawn
@@ -87,8 +92,9 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, sec
     grain whose centre lies strictly inside one of a set of random disks is removed. The disks are a
     Boolean (Poisson disk) model of voids (Chiu, Stoyan, Kendall & Mecke, Stochastic Geometry and its
     Applications, 3rd ed., ch. 3): centres Poisson at holes_per_cm2 per cm² over x in
-    [-a_max, length + a_max) (so that the strip's ends are covered like its middle) by y in [0, width)
-    (periodic), radii `hole_radius` (m), or uniform in hole_radius ± hole_radius_spread. A point of
+    [-width/2, length + width/2) (so that the strip's ends are covered like its middle) by y in [0, width)
+    (periodic), radii `hole_radius` (m), or uniform in hole_radius ± hole_radius_spread. They are a
+    thinning of one master process (_draw_holes): a higher density keeps every hole of a lower one. A point of
     the strip is then covered with probability 1 - exp(-n π <a²>), and this is the expected share of
     grains removed. It models the paper's "occasional big defect on the surface" that traps small
     balls in regime B (Henrique et al., PRE 57, 4743, Conclusion). The holes have their own random
@@ -125,14 +131,9 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, sec
                          f" [0, {_MAX_SECOND_LAYER}] (a sparse second layer)")
     holes = _check_holes(holes_per_cm2, hole_radius, hole_radius_spread, width)
 
-    rng = np.random.default_rng(int(seed))
-    r = _radii(rng, length * width * fraction, r_min, r_max)
+    x, y, z, r = _draw_grains(int(seed), length, width, r_min, r_max, fraction, height_jitter)
     if r.size == 0:
         raise ValueError(f"generate: fraction = {fraction!r} gives no grain on a {length} m x {width} m strip")
-    n = r.size
-    x = rng.uniform(r, length - r)
-    y = rng.uniform(0.0, width, n)
-    z = r - (rng.uniform(0.0, height_jitter, n) if height_jitter > 0 else 0.0)
 
     from incline._beds_kernel import _relax  # here: a job that only reads a bed need not load numba
 
@@ -165,7 +166,7 @@ def generate(length, width, r_min, r_max, fraction, seed, height_jitter=0.0, sec
         return mono
 
     # Its own stream, so that the base layer is the same with or without a second layer.
-    rng2 = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(2,)))
+    rng2 = _stream(seed, "second_layer")
     top = _second_layer(rng2, x, y, z, r, length, width, r_min, r_max, second_layer_fraction)
     x, y, z, r = (np.concatenate([a, b]) for a, b in zip((x, y, z, r), top, strict=True))
     order = np.argsort(x, kind="stable")
@@ -181,6 +182,9 @@ def _check_holes(holes_per_cm2, hole_radius, hole_radius_spread, width):
         raise ValueError(f"generate: holes_per_cm2 = {holes_per_cm2!r} must be a non-negative finite number")
     if density == 0:
         return None
+    if density > HOLES_MAX_PER_CM2:
+        raise ValueError(f"generate: holes_per_cm2 = {holes_per_cm2!r} exceeds {HOLES_MAX_PER_CM2}, the density"
+                         " of the master process whose thinnings the holes are")
     radius = float(hole_radius)
     if not (np.isfinite(radius) and radius > 0):
         raise ValueError(f"generate: hole_radius = {hole_radius!r} must be a positive finite number (m)"
@@ -196,14 +200,21 @@ def _check_holes(holes_per_cm2, hole_radius, hole_radius_spread, width):
 
 
 def _draw_holes(seed, length, width, per_cm2, radius, spread):
-    """Centres (k, 2) and radii (k,) of a Boolean model's disks over [-a_max, length + a_max) x [0, width)."""
-    # Their own stream (spawn key 3; 2 is the second layer's), so the packing is the same without them.
-    rng = np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(3,)))
-    reach = radius + spread
-    area = (length + 2 * reach) * width
-    k = int(rng.poisson(per_cm2 * 1e4 * area))
-    centres = np.column_stack([rng.uniform(-reach, length + reach, k), rng.uniform(0.0, width, k)])
-    radii = rng.uniform(radius - spread, radius + spread, k) if spread > 0 else np.full(k, radius)
+    """Centres (k, 2) and radii (k,) of a Boolean model's disks over [-width/2, length + width/2) x [0, width).
+
+    The disks are a thinning of one master process, the same for every density and radius: Poisson
+    candidate centres at HOLES_MAX_PER_CM2 over a window fixed by the strip alone, each with two uniform
+    marks. A density keeps the candidates whose first mark lies below per_cm2 / HOLES_MAX_PER_CM2 (so a
+    higher density keeps every hole of a lower one), and the second mark sets the radius in
+    radius ± spread. The window reaches width/2 past both ends, more than any allowed hole radius.
+    """
+    rng = _stream(seed, "holes")
+    reach = width / 2
+    k = int(rng.poisson(HOLES_MAX_PER_CM2 * 1e4 * (length + 2 * reach) * width))
+    x, y, keep, size = rng.random((4, k))
+    kept = keep < per_cm2 / HOLES_MAX_PER_CM2
+    centres = np.column_stack([-reach + x[kept] * (length + 2 * reach), y[kept] * width])
+    radii = radius + spread * (2 * size[kept] - 1) if spread > 0 else np.full(int(kept.sum()), radius)
     return centres, radii
 
 
@@ -315,16 +326,37 @@ def _rest_on_three(p, reach):
     return p1 + a[:, None] * ex + b[:, None] * ey + h[:, None] * ez
 
 
-def _radii(rng, area, r_min, r_max):
-    """Radii drawn uniformly until their disks cover `area`, the total adjusted to hit it exactly."""
+def _stream(seed, name):
+    """The bed's random stream `name`: its own spawn key of the seed, so each stream is one fixed
+    sequence whatever the other parameters are."""
+    return np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(_STREAMS[name],)))
+
+
+def _draw_grains(seed, length, width, r_min, r_max, fraction, height_jitter):
+    """(x, y, z, r) of the grains before relaxation, each from per-grain uniforms fixed by the seed.
+
+    Grain i has three marks, the i-th of three streams: u_r sets its radius r_min + u_r (r_max − r_min),
+    (u_x, u_y) its start position and u_z its sinking u_z · height_jitter. The count is the number of
+    grains, in order, whose disks cover fraction × area (_radii). A step of the radii, the jitter or the
+    fraction so keeps every grain's marks; what still changes is the count and the relaxation's result.
+    """
+    area = length * width * fraction
+    cap = int(area / (np.pi * r_min**2)) + 16              # no more grains than this can be needed
+    r = _radii(_stream(seed, "radius").random(cap), area, r_min, r_max)
+    n = r.size
+    u_x, u_y = _stream(seed, "position").random((cap, 2))[:n].T
+    u_z = _stream(seed, "height").random(cap)[:n]
+    x = r + u_x * (length - 2 * r)
+    return x, u_y * width, r - u_z * height_jitter, r
+
+
+def _radii(u, area, r_min, r_max):
+    """Radii r_min + u (r_max − r_min) of the first grains whose disks cover `area`, the total adjusted
+    to hit it exactly (a monodisperse bed takes the nearest whole number of grains)."""
     if r_min == r_max:
         return np.full(int(round(area / (np.pi * r_min**2))), r_min)
-    mean_area = np.pi * (r_min**2 + r_min * r_max + r_max**2) / 3
-    r = rng.uniform(r_min, r_max, int(1.1 * area / mean_area) + 16)
+    r = r_min + u * (r_max - r_min)
     covered = np.cumsum(np.pi * r**2)
-    while covered[-1] < area:
-        r = np.concatenate([r, rng.uniform(r_min, r_max, r.size)])
-        covered = np.cumsum(np.pi * r**2)
     n = int(np.searchsorted(covered, area))   # grains 0..n-1 cover less than area; grain n completes it
     short = (area - (covered[n - 1] if n else 0.0)) / np.pi      # r**2 the last grain must supply
     if short >= r_min**2:

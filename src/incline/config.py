@@ -95,6 +95,9 @@ def _check_holes(bed, key):
     below half the width (a hole must not wrap onto itself across the periodic y)."""
     if not bed.get("holes_per_cm2", 0.0):
         return
+    if bed["holes_per_cm2"] > constants.HOLES_MAX_PER_CM2:
+        raise ConfigError(f"{key}.holes_per_cm2 = {bed['holes_per_cm2']} exceeds {constants.HOLES_MAX_PER_CM2:g},"
+                          " the density of the master process whose thinnings the holes are")
     if "hole_radius_mm" not in bed:
         raise ConfigError(f"{key}.hole_radius_mm is needed when holes_per_cm2 = {bed['holes_per_cm2']} > 0")
     radius, spread = bed["hole_radius_mm"], bed.get("hole_radius_spread_mm", 0.0)
@@ -181,7 +184,14 @@ def _check_dem3d_ball(settings, key, bed_name, bed, D_list):
     # at once (as a grain and its periodic image): each ball meets each grain once, and the row of
     # ball images one width apart never overlaps or shares a grain.
     width_mm = 10 * bed["width_cm"]
+    barrier = bed.get("barrier_balls", constants.BARRIER_BALLS)
     for D in D_list:
+        # The experiment's surface: its barrier holds that many balls side by side, not touching, and
+        # each starts on its own part of the surface (docs/physics.md, "The experiment's surface").
+        if width_mm <= barrier * D:
+            raise ConfigError(f"beds.{bed_name}.width_cm = {bed['width_cm']} is narrower than the experiment's"
+                              f" barrier of beds.{bed_name}.barrier_balls = {barrier} balls of {key}.D_mm = {D}"
+                              f" (need width_cm > {barrier * D / 10:g})")
         if width_mm <= D + 2 * bed["r_max_mm"]:
             raise ConfigError(f"{key}.D_mm = {D} is too large for beds.{bed_name}.width_cm = {bed['width_cm']}:"
                               " the strip is periodic across the slope, and a ball must not reach a grain and"
@@ -274,7 +284,7 @@ def bed_geometry(config, name):
     or 0) the hole keys are left out too, so a bed without holes keeps the settings, and the file, it
     had before holes existed; so is a zero hole_radius_spread_mm (spelled out or left out: one bed)."""
     bed = config["beds"][name]
-    skip = {"contact"} | (set() if bed.get("holes_per_cm2", 0.0) else set(_HOLE_KEYS))
+    skip = {"contact", "barrier_balls"} | (set() if bed.get("holes_per_cm2", 0.0) else set(_HOLE_KEYS))
     if not bed.get("hole_radius_spread_mm", 0.0):
         skip.add("hole_radius_spread_mm")
     return {key: value for key, value in bed.items() if key not in skip}

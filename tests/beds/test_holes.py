@@ -103,16 +103,17 @@ def test_removed_fraction_follows_the_boolean_model():
     expected = 1 - np.exp(-n * 1e4 * np.pi * a**2)
     sigma = boolean_model_sd(n * 1e4, a, 0.20 * 0.02, n_grains)
     assert abs(removed - expected) < 4 * sigma
-    # the hole count is Poisson over the strip widened by a at each end
-    mean_holes = n * 1e4 * (0.20 + 2 * a) * 0.02
+    # the hole count is Poisson over the strip widened by width/2 at each end (the master window)
+    mean_holes = n * 1e4 * (0.20 + 0.02) * 0.02
     assert abs(bed.n_holes - mean_holes) < 4 * np.sqrt(mean_holes)
 
 
-# sha256 of the x, y, z, r bytes of two small beds, written by the code before holes (commit d90ef76)
+# sha256 of the x, y, z, r bytes of two small beds without holes, as the per-grain streams draw them
+# (issue 24: every bed's bytes changed once, with the streams; holes must not change them again)
 BEFORE_HOLES = {
-    (): "a9bc5c78fb44be339712f6b94ff26f8fd097d5840927e2063b60cf6422403b10",
+    (): "8a03fe893a18588339d6383cbdbaa84b308721a326f0c700f2d5fef1025f0b7c",
     (("height_jitter", 0.05e-3), ("second_layer_fraction", 0.05)):
-        "c6a255596e4df1ee42aa84c7aef0d2ffa01fab96437247051b48782b80949a9a",
+        "11fca76832cacdbfff99c26aeb9532b7ba9389388f718ade2d19d9612104ecaf",
 }
 
 
@@ -207,13 +208,15 @@ def test_holes_add_a_tail_of_voids_at_the_hole_radius():
     """On a 5 cm x 2 cm sand bed, the packing's own voids stay below a - r_max for holes of a = 0.8 mm;
     with 2 holes per cm², every hole lying clear of the others and of the diagnostics' x margins shows
     as a void of radius at least a - r_max, and no void exceeds a + r_max (the grains left at a hole's rim
-    sit at least a from its centre, and the rim's own gaps add less than a grain radius)."""
-    a, kw = 0.8e-3, dict(seed=1, **SAND)
+    sit at least a from its centre, and the rim's own gaps add less than a grain radius).
+    The packing's largest void is itself a draw: over 25 seeds of this strip it was 0.24-0.49 mm on 24 and
+    0.59 mm on one (seed 1), before and after the per-grain streams alike; seed 2 is a typical one."""
+    a, kw = 0.8e-3, dict(seed=2, **SAND)
     plain = bed_diagnostics.diagnose(beds.generate(0.05, 0.02, **kw))
     holed_bed = beds.generate(0.05, 0.02, holes_per_cm2=2.0, hole_radius=a, **kw)
     holed = bed_diagnostics.diagnose(holed_bed)
     assert plain.attrs["void_radius_max"] < a - SAND["r_max"]
-    centres, radii = beds._draw_holes(1, 0.05, 0.02, 2.0, a, 0.0)
+    centres, radii = beds._draw_holes(2, 0.05, 0.02, 2.0, a, 0.0)
     margin = 2 * float(np.mean(holed_bed.r)) + a
     dx = centres[:, None, 0] - centres[None, :, 0]
     dy = centres[:, None, 1] - centres[None, :, 1]
@@ -225,3 +228,38 @@ def test_holes_add_a_tail_of_voids_at_the_hole_radius():
     assert np.count_nonzero(alone & interior) <= big.size <= np.count_nonzero(centres[:, 0] > 0)
     assert np.all(big <= a + SAND["r_max"])
     assert int(holed.void_count.sum()) == holed.attrs["n_voids"] == holed.sizes["void"]
+
+
+def test_a_density_step_keeps_every_hole_of_the_lower_density():
+    """The holes are a thinning of one master process: at a higher density every hole of the lower one is
+    still there, at its place and radius, and every grain the lower density removed is removed again; the
+    grains left at the higher density are the lower density's grains less those in the added holes."""
+    kw = dict(seed=5, hole_radius=0.8e-3, hole_radius_spread=0.2e-3, **SAND)
+    low, high = (beds.generate(0.04, 0.01, holes_per_cm2=n, **kw) for n in (2.0, 6.0))
+    c_low, a_low = beds._draw_holes(5, 0.04, 0.01, 2.0, 0.8e-3, 0.2e-3)
+    c_high, a_high = beds._draw_holes(5, 0.04, 0.01, 6.0, 0.8e-3, 0.2e-3)
+    assert 0 < a_low.size < a_high.size
+    kept = {(x, y, a) for (x, y), a in zip(c_high, a_high, strict=True)}
+    assert all((x, y, a) in kept for (x, y), a in zip(c_low, a_low, strict=True))
+    plain = beds.generate(0.04, 0.01, **{k: v for k, v in kw.items() if not k.startswith("hole")})
+    x, y = plain.x.values, plain.y.values
+    cut_low = inside_any(x, y, c_low, a_low, 0.01)
+    cut_high = inside_any(x, y, c_high, a_high, 0.01)
+    assert np.all(cut_high[cut_low]) and cut_high.sum() > cut_low.sum()
+    np.testing.assert_array_equal(grains(high), grains(plain)[~cut_high])
+    np.testing.assert_array_equal(grains(low), grains(plain)[~cut_low])
+
+
+def test_a_radius_or_jitter_step_keeps_every_grains_marks():
+    """Radii, start positions and sinking come from per-grain uniforms: a step of the radii's range keeps
+    every grain's radius mark u = (r - r_min)/(r_max - r_min) and its start, a step of the jitter moves
+    each grain's sinking in proportion; only the count (and the last, fitted radius) follow the area."""
+    args = (7, 0.03, 0.01)
+    x0, y0, z0, r0 = beds._draw_grains(*args, 0.20e-3, 0.25e-3, 0.8, 0.05e-3)
+    x1, y1, z1, r1 = beds._draw_grains(*args, 0.18e-3, 0.27e-3, 0.8, 0.10e-3)
+    n = min(r0.size, r1.size) - 1          # the last grain of each is fitted to the area
+    np.testing.assert_allclose((r0[:n] - 0.20e-3) / 0.05e-3, (r1[:n] - 0.18e-3) / 0.09e-3, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(y0[:n], y1[:n], rtol=0, atol=0)
+    np.testing.assert_allclose((r0[:n] - z0[:n]) / 0.05e-3, (r1[:n] - z1[:n]) / 0.10e-3, rtol=0, atol=1e-9)
+    u0 = (x0[:n] - r0[:n]) / (0.03 - 2 * r0[:n])
+    np.testing.assert_allclose(u0, (x1[:n] - r1[:n]) / (0.03 - 2 * r1[:n]), rtol=0, atol=1e-12)

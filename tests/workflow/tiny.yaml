@@ -2,9 +2,9 @@
 seed: 11
 batch_size: 3
 
-beds:
-  sand: {length_cm: 3, width_cm: 1, r_min_mm: 0.20, r_max_mm: 0.25, fraction: 0.80, height_jitter_mm: 0.0, seed: 1}
-  md: {length_cm: 4, width_cm: 1, r_min_mm: 0.5, r_max_mm: 0.5, fraction: 0.80, height_jitter_mm: 0.0, seed: 2}
+beds:   # test strips: barrier_balls below the experiment's 20 keeps them small
+  sand: {length_cm: 3, width_cm: 1, barrier_balls: 4, r_min_mm: 0.20, r_max_mm: 0.25, fraction: 0.80, height_jitter_mm: 0.0, seed: 1}
+  md: {length_cm: 4, width_cm: 1, barrier_balls: 1, r_min_mm: 0.5, r_max_mm: 0.5, fraction: 0.80, height_jitter_mm: 0.0, seed: 2}
 
 engines:
   dem3d: {e_n: 0.6, mu: 0.13, t_c_s: 5.0e-5, dt_per_t_c: 0.02, contact_law: linear, clip_normal_force: true,

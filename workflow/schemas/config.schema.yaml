@@ -41,7 +41,9 @@ properties:
         height_jitter_mm: {type: number, minimum: 0, default: 0.0, description: "grains sink by U(0, this)"}
         second_layer_fraction: {type: number, minimum: 0, maximum: 0.3, default: 0.0,
                                 description: "projected area share of grains resting in pockets of the base layer"}
-        holes_per_cm2: {type: number, minimum: 0, default: 0.0,
+        barrier_balls: {type: integer, minimum: 1, default: 20,
+                        description: "balls side by side on the experiment's barrier: a dem3d ball's bed is wider than this many of it"}
+        holes_per_cm2: {type: number, minimum: 0, maximum: 25, default: 0.0,
                         description: "Poisson density of holes: base grains with centres inside one are removed (0: none)"}
         hole_radius_mm: {type: number, exclusiveMinimum: 0, description: "the holes' radius (needed when holes_per_cm2 > 0)"}
         hole_radius_spread_mm: {type: number, minimum: 0, default: 0.0,
