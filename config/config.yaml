@@ -87,11 +87,11 @@ campaigns:
     theta_deg: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14]
     Xi_cm: [0.2]
     n_balls: 1000
-  median_sweep:      # Fig. 4 (2.75 deg: the 10.3 mm ball's "moving" calibration row)
-    engine: dem3d
+  median_sweep:      # Fig. 4 (2.75 deg: the 10.3 mm ball's "moving" calibration row); theta_AB is where L*
+    engine: dem3d    # diverges, so the angles are close below both paper values (2.5 and 4.4 deg)
     bed: sand
     D_mm: [1.6, 3, 10.3]
-    theta_deg: [1.5, 2, 2.5, 2.75, 3, 3.5, 4, 4.5, 5]
+    theta_deg: [1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.5, 4, 4.25, 4.5, 5]
     Xi_cm: [0.2]
     n_balls: 100
   two_speeds:        # Fig. 5
@@ -210,9 +210,11 @@ calibration:
     # Fixed before the iterations (2026-12-17 14:05, commit 666a09c): the convergence rule, the step bounds and the
     # band rows. The first iterated run (plain Gauss-Newton, every proposal taken) went 3.46 -> 13.5 -> 15.5 (the holes'
     # response is curved); the acceptance rule above was added after it (14:40), the targets and loss unchanged.
-    # fig04.theta_AB.D3 is measured as the scorecard does (theta_T of alpha(theta) at 3 mm, X_i 0.2 cm); the first
-    # step's map measured it as the trapped fraction's 0.5 crossing. K(3 mm) is not a target: no parameter of the
-    # map moves it by more than 0.22 tolerance per step (a model-form finding, docs/sensitivity.md).
+    # Both theta_AB targets are measured as the scorecard and Fig. 4 measure them (issue 24, fixed 2026-12-21 before
+    # the wide bed's search): where L* = A/(theta_AB - theta) diverges, fitted at the median_sweep campaign's X_i and
+    # angles (fit.divergence_angle); wave 3 read theta_AB(3 mm) as theta_T of alpha and theta_AB(10.3 mm) as the
+    # trapped fraction's 0.5 crossing at X_i 4.5 cm. K(3 mm) is not a target: no parameter of the map moves it by
+    # more than 0.22 tolerance per step (a model-form finding, docs/sensitivity.md).
     output_dir: results/calibration/gauss_newton
     iterations: 4          # at most this many steps; the last proposal is then simulated and judged
     min_gain: 1.0          # converged: the step would lower the loss by < 1, or moves every parameter < its 1 sigma
@@ -247,14 +249,13 @@ calibration:
       theta_deg: [3, 3.5, 4, 4.5, 5, 5.5, 6, 7]
       Xi_cm: 0.2
       n_balls: 32
-    theta_AB:            # theta_AB(10.3 mm): where the fraction trapped within the strip falls through 0.5
+    theta_AB:            # theta_AB(10.3 mm): where L* = A/(theta_AB - theta) diverges, at Fig. 4's X_i
       target_deg: 2.5
       sigma_deg: 0.25
       D_mm: 10.3
-      theta_deg: [2, 2.25, 2.5, 2.75, 3]
-      Xi_cm: 4.5
+      theta_deg: [1.5, 1.75, 2, 2.25, 2.5, 2.75, 3]
+      Xi_cm: 0.2
       n_balls: 24
-      level: 0.5
     K:                   # K(10.3 mm) = (V2^2 - V1^2) / 2 (L2 - L1), the paper's extraction; scored on ln K
       target_m_s2: 0.5
       sigma_factor: 1.5
@@ -308,11 +309,14 @@ sensitivity:
     fig01.alpha.theta3.5: {kind: alpha, D_mm: 2, theta_deg: 3.5, Xi_cm: 0.2, n_balls: 128}
     fig01.alpha.theta5: {kind: alpha, D_mm: 2, theta_deg: 5, Xi_cm: 0.2, n_balls: 128}
     fig01.peak.theta3.5: {kind: peak, D_mm: 2, theta_deg: 3.5, Xi_cm: 0.2, n_balls: 128}
-    # Fig. 4's theta_AB(3 mm) as the scorecard measures it: theta_T of alpha(theta), at Fig. 4's X_i
-    fig04.theta_AB.D3: {kind: theta_T, D_mm: 3, theta_deg: [2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6], Xi_cm: 0.2, n_balls: 64}
+    # Fig. 4's theta_AB as the scorecard measures it: where L* = A/(theta_AB - theta) diverges, at the
+    # campaign's X_i and angles (10.3 mm: those up to 3 deg, above which no ball of that size stops)
+    fig04.theta_AB.D3: {kind: theta_AB, D_mm: 3, theta_deg: [1.5, 1.75, 2, 2.25, 2.5, 2.75, 3, 3.5, 4, 4.25, 4.5, 5],
+                        Xi_cm: 0.2, n_balls: 64}
     fig05.theta_T.Xi0.3: {kind: theta_T, D_mm: 3, theta_deg: [2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6], Xi_cm: 0.3,
                           n_balls: 64}
-    fig04.theta_AB.D10.3: {kind: theta_AB, D_mm: 10.3, theta_deg: [2, 2.25, 2.5, 2.75, 3], Xi_cm: 4.5, n_balls: 64}
+    fig04.theta_AB.D10.3: {kind: theta_AB, D_mm: 10.3, theta_deg: [1.5, 1.75, 2, 2.25, 2.5, 2.75, 3], Xi_cm: 0.2,
+                           n_balls: 64}
     fig04.trapped.D10.3.theta2: {kind: trapped_fraction, expect: trapped, D_mm: 10.3, theta_deg: 2, Xi_cm: 4.5,
                                  n_balls: 64}
     fig04.moving.D10.3.theta2.75: {kind: trapped_fraction, expect: moving, D_mm: 10.3, theta_deg: 2.75, Xi_cm: 4.5,

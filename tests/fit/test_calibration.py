@@ -10,6 +10,7 @@ import xarray as xr
 import yaml
 
 from incline import config as grid
+from incline import fit
 from incline.calibration import candidates as cands
 from incline.calibration import metrics, stage
 
@@ -112,18 +113,21 @@ def test_config_without_calibration_passes(config):
 
 # --- metrics on synthetic statistics with known answers -------------------------------------------------
 
-def test_theta_AB_is_the_interpolated_crossing():
-    """Trapped fractions 1, 0.8, 0.4, 0 at 2, 2.25, 2.5, 2.75°: 0.5 is crossed at 2.25 + 0.25 × 0.3/0.4."""
-    m = metrics.theta_AB([2, 2.25, 2.5, 2.75], [1.0, 0.8, 0.4, 0.0])
-    assert m.value == pytest.approx(2.25 + 0.25 * 0.75, abs=1e-12) and m.reason == ""
-    assert metrics.theta_AB([2.5, 2.0], [0.0, 1.0]).value == pytest.approx(2.25, abs=1e-12)   # any order
+def test_theta_AB_is_where_L_star_diverges():
+    """L* = A/(2.6° − θ) exactly at four angles, in any order, with an angle above (no L*): θ_AB = 2.6°,
+    the measure of the scorecard (fit.divergence_angle)."""
+    theta = np.array([2.25, 1.5, 2.0, 1.75, 3.0])
+    L = np.where(theta < 2.6, 0.02 / (2.6 - theta), np.nan)
+    m = metrics.theta_AB(theta, L, 0.9 * L, 1.1 * L)
+    assert m.value == pytest.approx(2.6, abs=1e-9) and m.reason == ""
+    assert m.value == pytest.approx(fit.divergence_angle(theta, L, 0.9 * L, 1.1 * L).theta_AB, abs=0)
 
 
-def test_theta_AB_outside_the_range_is_missing_with_the_side():
-    below = metrics.theta_AB([2, 3], [0.3, 0.0])
-    above = metrics.theta_AB([2, 3], [1.0, 0.9])
-    assert np.isnan(below.value) and "below" in below.reason
-    assert np.isnan(above.value) and "above" in above.reason
+def test_theta_AB_without_a_divergence_is_missing_with_the_reason():
+    flat = metrics.theta_AB([2, 2.5, 3], [0.05, 0.04, 0.03], [np.nan] * 3, [np.nan] * 3)
+    few = metrics.theta_AB([2, 2.5, 3], [0.05, np.nan, np.nan], [np.nan] * 3, [np.nan] * 3)
+    assert np.isnan(flat.value) and "does not fall" in flat.reason
+    assert np.isnan(few.value) and "fewer than 3" in few.reason
 
 
 def test_K_from_two_known_mean_distances():
@@ -171,11 +175,11 @@ def test_rank_puts_points_missing_a_metric_last():
 # --- the point file and the best fragment ----------------------------------------------------------------
 
 def test_conditions_shared_by_two_metrics_run_once_with_the_larger_count():
-    plan = stage.conditions(DEFAULT["calibration"]["metrics"])
-    assert plan[("10.3", "2", "4.5")] == max(DEFAULT["calibration"]["metrics"]["theta_AB"]["n_balls"],
-                                             DEFAULT["calibration"]["metrics"]["K"]["n_balls"])
-    metric = DEFAULT["calibration"]["metrics"]
-    assert len(plan) == len(metric["theta_T"]["theta_deg"]) + len(metric["theta_AB"]["theta_deg"]) + 2 - 1
+    metric = {"theta_AB": {"D_mm": 10.3, "theta_deg": [1.5, 2, 2.5], "Xi_cm": 4.5, "n_balls": 24},
+              "K": {"D_mm": 10.3, "theta_deg": 2, "Xi_cm": [4.5, 16.5], "n_balls": 32}}
+    plan = stage.conditions(metric)
+    assert plan[("10.3", "2", "4.5")] == 32 and plan[("10.3", "1.5", "4.5")] == 24
+    assert len(plan) == 3 + 2 - 1
 
 
 def test_point_params_hold_every_searched_path(config):

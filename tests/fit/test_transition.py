@@ -1,4 +1,4 @@
-"""θ_T from a piecewise α(θ), the exponential branch, and the divergence of L*."""
+"""θ_T from a piecewise α(θ), the exponential branch, the divergence of L* and its angle θ_AB."""
 import numpy as np
 import pytest
 
@@ -91,3 +91,37 @@ def test_theta_T_ci_coverage():
         lo, hi = fit.transition_angle(theta, a, se, D=D, n_boot=400, seed=k).theta_T_ci
         hits += lo <= THETA_T <= hi
     assert 0.90 <= hits / reps <= 0.99
+
+
+def test_divergence_angle_recovers_theta_AB_from_noisy_L_star():
+    """L* = A/(θ_AB − θ) with 10% log-normal scatter at seven angles below θ_AB = 4.4°: θ_AB within 0.15°
+    and A within 15%, the 95% CI covering the truth, the angles above (no L*) ignored."""
+    rng = np.random.default_rng(3)
+    theta = np.array([2.5, 3.0, 3.25, 3.5, 3.75, 4.0, 4.2, 4.6, 5.0])
+    A = 0.01                                          # m·degree
+    L = np.where(theta < 4.4, A / (4.4 - theta), np.nan) * np.exp(0.10 * rng.standard_normal(theta.size))
+    ab = fit.divergence_angle(theta, L, L * np.exp(-1.96 * 0.1), L * np.exp(1.96 * 0.1), n_boot=400)
+    assert ab.n == 7 and not ab.reason
+    assert ab.theta_AB == pytest.approx(4.4, abs=0.15)
+    assert ab.amplitude == pytest.approx(A, rel=0.15)
+    assert ab.theta_AB_ci[0] < 4.4 < ab.theta_AB_ci[1]
+
+
+def test_divergence_angle_coverage():
+    """Over 200 noisy data sets the 95% CI covers the true θ_AB in 88-99% of them."""
+    rng = np.random.default_rng(11)
+    theta = np.array([1.5, 1.75, 2.0, 2.25, 2.4])
+    hits = 0
+    for k in range(200):
+        L = 0.05 / (2.6 - theta) * np.exp(0.15 * rng.standard_normal(theta.size))
+        ab = fit.divergence_angle(theta, L, L * np.exp(-1.96 * 0.15), L * np.exp(1.96 * 0.15),
+                                          n_boot=300, seed=k)
+        hits += ab.theta_AB_ci[0] <= 2.6 <= ab.theta_AB_ci[1]
+    assert 0.88 <= hits / 200 <= 0.99
+
+
+@pytest.mark.parametrize("L, word", [([0.01, np.nan, np.nan, np.nan], "fewer than 3"),
+                                     ([0.05, 0.04, 0.03, 0.02], "does not fall")])
+def test_divergence_angle_degenerate(L, word):
+    ab = fit.divergence_angle([2.0, 2.5, 3.0, 3.5], L)
+    assert np.isnan(ab.theta_AB) and word in ab.reason

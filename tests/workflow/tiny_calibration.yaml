@@ -14,5 +14,5 @@ calibration:
         beds.md.contact.mu_roll: [0.03, 0.05]
   metrics:
     theta_T: {target_deg: 4.6, sigma_deg: 0.3, D_mm: 2, theta_deg: [2, 3, 4], Xi_cm: 0.2, n_balls: 12}
-    theta_AB: {target_deg: 2.5, sigma_deg: 0.25, D_mm: 5, theta_deg: [1, 4], Xi_cm: 0.5, n_balls: 4}
+    theta_AB: {target_deg: 2.5, sigma_deg: 0.25, D_mm: 5, theta_deg: [1, 2.5, 4], Xi_cm: 0.5, n_balls: 4}
     K: {target_m_s2: 0.5, sigma_factor: 1.5, D_mm: 5, theta_deg: 1, Xi_cm: [0.5, 2], n_balls: 4}

@@ -281,11 +281,10 @@ properties:
               target_deg: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 90}
               sigma_deg: {$ref: "#/$defs/positive"}
               D_mm: {$ref: "#/$defs/positive"}
-              theta_deg: {allOf: [{$ref: "#/$defs/angle_list"}, {minItems: 2}]}
+              theta_deg: {allOf: [{$ref: "#/$defs/angle_list"}, {minItems: 3}],
+                          description: "theta_AB is where L* = A/(theta_AB - theta) diverges: three angles at least"}
               Xi_cm: {$ref: "#/$defs/positive"}
               n_balls: {type: integer, minimum: 1}
-              level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.5,
-                      description: "theta_AB is where the trapped fraction falls through this"}
           K:
             type: object
             additionalProperties: false
@@ -369,7 +368,6 @@ properties:
             Xi_cm:
               oneOf: [{$ref: "#/$defs/positive"}, {$ref: "#/$defs/positive_list"}]
             n_balls: {type: integer, minimum: 1}
-            level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.5}
             min_trapped_fraction: {type: number, minimum: 0, maximum: 1, default: 0.9}
             expect: {enum: [trapped, moving], description: "trapped_fraction rows: which side passes"}
       not_covered:

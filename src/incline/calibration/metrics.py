@@ -3,8 +3,8 @@
 Public: Metric, KINDS, UNITS, theta_T, theta_AB, K, V_l, travel, single, term, loss, rank.
 - θ_T: the transition angle of the pipeline's own fit (fit.transition_angle on censored-MLE α(θ)),
   the zero of α = b − a′ sin θ, so the calibration and the scorecard measure it the same way.
-- θ_AB: the angle where the fraction of balls trapped within the strip falls through a level (0.5),
-  linearly interpolated between the two angles that bracket the first such crossing.
+- θ_AB: the angle where the median stopping distance L* = A/(θ_AB − θ) diverges (paper Sec. III, Fig. 4),
+  fit.divergence_angle, so the calibration, the map and the scorecard measure it the same way.
 - K: the paper's constant deceleration, 1/(2 × slope) of the mean stopping distance L̃ against V_i²;
   with two run-ups that is (V₂² − V₁²) / 2(L̃₂ − L̃₁), the paper's extraction from the linear part.
 The sensitivity stage measures more of the scorecard's quantities the same way (KINDS): V_l (the
@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from incline.fit import phenomenological, transition_angle
+from incline.fit import divergence_angle, phenomenological, transition_angle
 
 ANGLES = ("theta_T", "theta_AB")   # metrics scored on a linear scale, σ in degrees
 LOGARITHMIC = ("K",)               # metrics scored on ln, σ = ln(sigma_factor)
@@ -43,24 +43,12 @@ def theta_T(theta_deg, alpha, alpha_se, D, alpha_boot=None):
     return Metric(fit.theta_T, fit.theta_T_ci, fit.reason if not np.isfinite(fit.theta_T) else "")
 
 
-def theta_AB(theta_deg, trapped_fraction, level=0.5):
-    """θ_AB (degree): the first angle, going up, where the trapped fraction falls below level."""
-    theta = np.asarray(theta_deg, dtype=np.float64)
-    f = np.asarray(trapped_fraction, dtype=np.float64)
-    order = np.argsort(theta, kind="stable")
-    theta, f = theta[order], f[order]
-    if not np.all(np.isfinite(f)):
-        return Metric(math.nan, reason="an angle without balls has no trapped fraction")
-    if f[0] < level:
-        return Metric(math.nan, reason=f"trapped fraction {f[0]:.3g} < {level} already at the lowest angle "
-                                       f"{theta[0]:.6g}°: θ_AB lies below the protocol's range")
-    below = np.flatnonzero(f < level)
-    if below.size == 0:
-        return Metric(math.nan, reason=f"trapped fraction ≥ {level} up to the highest angle {theta[-1]:.6g}°: "
-                                       "θ_AB lies above the protocol's range")
-    i = int(below[0])
-    value = theta[i - 1] + (f[i - 1] - level) * (theta[i] - theta[i - 1]) / (f[i - 1] - f[i])
-    return Metric(float(value))
+def theta_AB(theta_deg, L_star, L_star_ci_low, L_star_ci_high):
+    """θ_AB (degree): where the median stopping distance diverges, L* = A/(θ_AB − θ), fitted on the angles
+    with a finite L* (fit.divergence_angle: the scorecard's and Fig. 4's measure). No CI here: the
+    sensitivity stage resamples balls."""
+    ab = divergence_angle(theta_deg, L_star, L_star_ci_low, L_star_ci_high, n_boot=0)
+    return Metric(ab.theta_AB, reason=ab.reason if not np.isfinite(ab.theta_AB) else "")
 
 
 def K(V_i, L_mean, L_mean_se, trapped_fraction, min_trapped_fraction):

@@ -21,7 +21,7 @@ import yaml
 
 from incline import batches, records
 from incline import config as grid
-from incline.fit import auto_L0, exponential_tail, mean_trapped
+from incline.fit import auto_L0, exponential_tail, kaplan_meier_median, mean_trapped
 from incline.seeds import batch_seed, stable_key
 from incline.units import si
 
@@ -114,7 +114,8 @@ def balls_of(runs):
 
 
 def summaries(balls, L0_mm, n_boot, seed, tails=None):
-    """Per-condition statistics of the balls: counts, trapped fraction, L̃ ± SE, α ± SE (+ replicates).
+    """Per-condition statistics of the balls: counts, trapped fraction, L̃ ± SE, L* (Kaplan–Meier, with its
+    95% band), α ± SE (+ replicates).
 
     balls: {condition: (stop_distance, status, V_i)} (balls_of); padding (NaN distance) is dropped.
     L_peak is the mode of the trapped distances (fit.auto_L0: the Fig. 1 peak), whatever L0_mm.
@@ -124,7 +125,8 @@ def summaries(balls, L0_mm, n_boot, seed, tails=None):
     """
     L0 = si({"L0_mm": L0_mm})["L0"]
     out = {name: [] for name in ("V_i", "n", "n_trapped", "n_escaped", "n_timeout", "trapped_fraction",
-                                 "L_mean", "L_mean_se", "alpha", "alpha_se", "L_peak")}
+                                 "L_mean", "L_mean_se", "L_star", "L_star_ci_low", "L_star_ci_high", "alpha",
+                                 "alpha_se", "L_peak")}
     boots = []
     for condition, (dist, status, V_i) in balls.items():
         keep = np.isfinite(dist)
@@ -141,6 +143,10 @@ def summaries(balls, L0_mm, n_boot, seed, tails=None):
         out["trapped_fraction"].append(float((status == records.TRAPPED).mean()) if status.size else math.nan)
         out["L_mean"].append(L_mean)
         out["L_mean_se"].append(L_se)
+        median = kaplan_meier_median(dist, censored)
+        out["L_star"].append(median.L_star)
+        out["L_star_ci_low"].append(median.L_star_ci[0])
+        out["L_star_ci_high"].append(median.L_star_ci[1])
         out["alpha"].append(tail.alpha if fitted else math.nan)
         out["alpha_se"].append(tail.alpha_se if fitted else math.nan)
         # with L0 = "auto" the tail's L0 is that mode already (NaN where it could not be located)
@@ -167,7 +173,8 @@ def measure(name, spec, index, summary, boots):
         return metrics.theta_T(theta, summary["alpha"][at], summary["alpha_se"][at], D,
                                alpha_boot=alpha_boot if n_boot else None)
     if kind == "theta_AB":
-        return metrics.theta_AB(theta, summary["trapped_fraction"][at], spec.get("level", 0.5))
+        return metrics.theta_AB(theta, summary["L_star"][at], summary["L_star_ci_low"][at],
+                                summary["L_star_ci_high"][at])
     if kind == "K":
         return metrics.K(summary["V_i"][at], summary["L_mean"][at], summary["L_mean_se"][at],
                          summary["trapped_fraction"][at], spec.get("min_trapped_fraction", 0.9))

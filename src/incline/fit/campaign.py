@@ -11,7 +11,7 @@ from .phenomenological import phenomenological
 from .regimes import AIRBORNE_C, JUMP_C, REGIME_ATTRS, TRAPPED_A, classify_regime
 from .survival import kaplan_meier_median, mean_trapped
 from .tails import MIN_EVENTS, exponential_tail
-from .transition import L_star_divergence, transition_angle
+from .transition import L_star_divergence, divergence_angle, transition_angle
 
 DEFAULTS = {
     "L0": "auto",            # tail threshold: a distance in m, or "auto" (KDE peak, see tails.auto_L0)
@@ -69,6 +69,10 @@ _UNITS = {
     "L_star_exponent": ("1", "p of a free power law L_star = A / |theta - theta_T|^p"),
     "L_star_exponent_ci_low": ("1", "L_star_exponent, lower 95% limit"),
     "L_star_exponent_ci_high": ("1", "L_star_exponent, upper 95% limit"),
+    "theta_AB": ("degree", "A-B transition angle: where L_star = A / (theta_AB - theta) diverges"),
+    "theta_AB_ci_low": ("degree", "theta_AB, 2.5% parametric bootstrap percentile"),
+    "theta_AB_ci_high": ("degree", "theta_AB, 97.5% parametric bootstrap percentile"),
+    "theta_AB_amplitude": ("m degree", "A of L_star = A / (theta_AB - theta)"),
     "K": ("m s-2", "constant deceleration above V_l"),
     "V_l": ("m s-1", "crossover speed between constant and viscous friction"),
     "a": ("s-1", "viscous friction coefficient below V_l"),
@@ -207,11 +211,12 @@ def _across_theta(ds, s, boots, reasons):
     Ds, thetas, Xis = ds["D"].values, ds["theta"].values, ds["Xi"].values
     names = ["theta_T", "theta_T_ci_low", "theta_T_ci_high", "branch_theta", "alpha_b", "alpha_a_prime",
              "alpha_a_exp", "L_star_amplitude", "L_star_amplitude_ci_low", "L_star_amplitude_ci_high",
-             "L_star_exponent", "L_star_exponent_ci_low", "L_star_exponent_ci_high"]
+             "L_star_exponent", "L_star_exponent_ci_low", "L_star_exponent_ci_high",
+             "theta_AB", "theta_AB_ci_low", "theta_AB_ci_high", "theta_AB_amplitude"]
     res = {n: np.full((Ds.size, Xis.size), np.nan) for n in names}
     n_low = np.zeros((Ds.size, Xis.size), dtype=np.int32)
     n_high = np.zeros_like(n_low)
-    reasons["theta_T"], reasons["L_star_amplitude"] = [], []
+    reasons["theta_T"], reasons["L_star_amplitude"], reasons["theta_AB"] = [], [], []
     for i, D in enumerate(Ds):
         for x, Xi in enumerate(Xis):
             where = _label(D=D, Xi=Xi)
@@ -219,6 +224,7 @@ def _across_theta(ds, s, boots, reasons):
                 msg = f"the campaign has {thetas.size} θ value(s) (< {s['min_theta']}): no across-θ fit"
                 reasons["theta_T"].append(f"{where}: {msg}")
                 reasons["L_star_amplitude"].append(f"{where}: {msg}")
+                reasons["theta_AB"].append(f"{where}: {msg}")
                 continue
             alpha = ds["alpha"].values[i, :, x]
             se = ds["alpha_se"].values[i, :, x]
@@ -240,6 +246,14 @@ def _across_theta(ds, s, boots, reasons):
             res["L_star_exponent_ci_low"][i, x], res["L_star_exponent_ci_high"][i, x] = dv.exponent_ci
             if dv.reason:
                 reasons["L_star_amplitude"].append(f"{where}: {dv.reason}")
+            ab = divergence_angle(thetas, ds["L_star"].values[i, :, x], ds["L_star_ci_low"].values[i, :, x],
+                                  ds["L_star_ci_high"].values[i, :, x], n_boot=int(s["n_boot"]),
+                                  seed=_point_seed(s["seed"], (i, x, 1 << 21)))
+            res["theta_AB"][i, x] = ab.theta_AB
+            res["theta_AB_ci_low"][i, x], res["theta_AB_ci_high"][i, x] = ab.theta_AB_ci
+            res["theta_AB_amplitude"][i, x] = ab.amplitude
+            if ab.reason:
+                reasons["theta_AB"].append(f"{where}: {ab.reason}")
     for n, arr in res.items():
         ds[n] = (("D", "Xi"), arr)
     ds["alpha_n_low"] = (("D", "Xi"), n_low)

@@ -1,11 +1,12 @@
 """α(θ) across angles: the transition angle θ_T and the divergence of L* (paper Sec. III).
 
-Public: TransitionFit, transition_angle, DivergenceFit, L_star_divergence, ALPHA_EXP_PREFACTOR,
-alpha_linear, alpha_exponential (the two branches, for the figures).
+Public: TransitionFit, transition_angle, DivergenceFit, L_star_divergence, DivergenceAngleFit,
+divergence_angle, ALPHA_EXP_PREFACTOR, alpha_linear, alpha_exponential (the two branches, for the figures).
+θ_AB is where L* = A/(θ_AB − θ) diverges (divergence_angle), measured on L* alone.
 Low branch: α = b − a′ sin θ, so θ_T = arcsin(b/a′) where it crosses zero. High branch:
 α = exp(−a D³ sin²θ) (paper eq. 2). The split is the one with the least total weighted SSE.
 """
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import stats
@@ -203,3 +204,74 @@ def L_star_divergence(theta_deg, L_star, theta_T):
     else:
         reason = "exponent needs at least 3 angles below θ_T"
     return DivergenceFit(float(np.exp(mean)), amp_ci, float(p), p_ci, m, reason)
+
+
+@dataclass(frozen=True)
+class DivergenceAngleFit:
+    theta_AB: float         # degree, where L* = A/(θ_AB − θ) diverges
+    theta_AB_ci: tuple      # (low, high) degree, 95% parametric bootstrap over the L* errors
+    amplitude: float        # m·degree, A
+    n: int                  # angles with a finite L* in the fit
+    reason: str = ""
+
+
+_Z95 = 1.959963984540054
+MIN_DIVERGENCE_ANGLES = 3   # two parameters: three angles at least
+
+
+def _inverse_line(theta, inv_L, w):
+    """Weighted line 1/L* = c0 + c1 θ for every row of inv_L (R, k): (c0, c1) arrays of length R."""
+    X = np.column_stack([np.ones_like(theta), theta])
+    XtW = X.T * w
+    beta = np.linalg.solve(XtW @ X, XtW @ inv_L.T)
+    return beta[0], beta[1]
+
+
+def _divergence(c0, c1):
+    """θ_AB = −c0/c1 and A = −1/c1 where 1/L* falls (c1 < 0); NaN elsewhere."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ok = c1 < 0
+        return np.where(ok, -c0 / c1, np.nan), np.where(ok, -1.0 / c1, np.nan)
+
+
+def divergence_angle(theta_deg, L_star, L_star_ci_low=None, L_star_ci_high=None, *, n_boot=500, seed=0):
+    """θ_AB (degree): the angle where the median stopping distance diverges, L* = A/(θ_AB − θ) (paper
+    Sec. III, Fig. 4), fitted on the angles with a finite L* (regime A: more than half the balls trapped).
+
+    The form is a line in 1/L* = (θ_AB − θ)/A, fitted by weighted least squares; θ_AB is where it falls
+    to zero, as θ_T is where α's line does. Each L*'s error is relative, s = ln(high/low)/(2 × 1.96)
+    from its 95% interval (Kaplan–Meier's Greenwood band), so 1/L* carries s/L*; where no interval is
+    finite every angle weighs alike in ln L*. The CI is a parametric bootstrap: ln L* ~ N(ln L*, s),
+    refitted n_boot times (a replicate whose 1/L* does not fall has no θ_AB).
+    """
+    theta = np.asarray(theta_deg, dtype=np.float64).ravel()
+    L = np.asarray(L_star, dtype=np.float64).ravel()
+    use = np.isfinite(theta) & np.isfinite(L) & (L > 0)
+    m = int(use.sum())
+    nan = DivergenceAngleFit(np.nan, (np.nan, np.nan), np.nan, m)
+    if np.unique(theta[use]).size < MIN_DIVERGENCE_ANGLES:
+        return replace(nan, reason=f"fewer than {MIN_DIVERGENCE_ANGLES} angles with a finite L* ({m})")
+    theta, L = theta[use], L[use]
+    s = np.full(m, np.nan)
+    if L_star_ci_low is not None and L_star_ci_high is not None:
+        lo = np.asarray(L_star_ci_low, dtype=np.float64).ravel()[use]
+        hi = np.asarray(L_star_ci_high, dtype=np.float64).ravel()[use]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s = np.log(hi / lo) / (2 * _Z95)
+    good = np.isfinite(s) & (s > 0)
+    s = np.where(good, s, np.median(s[good]) if good.any() else 1.0)
+    w = (L / s) ** 2                                  # 1/σ² of 1/L*, σ = s/L
+    c0, c1 = _inverse_line(theta, 1.0 / L[None, :], w)
+    theta_AB, A = (float(v[0]) for v in _divergence(c0, c1))
+    if not np.isfinite(theta_AB):
+        return replace(nan, reason="1/L* does not fall with θ: no divergence ahead")
+    rng = np.random.default_rng(seed)
+    replicas = L * np.exp(s * rng.standard_normal((int(n_boot), m)))
+    b0, b1 = _inverse_line(theta, 1.0 / replicas, w)
+    boot, _ = _divergence(b0, b1)
+    ci, reason = (np.nan, np.nan), ""
+    if n_boot >= 20 and np.isfinite(boot).mean() >= 0.5:
+        ci = (float(np.nanpercentile(boot, 2.5)), float(np.nanpercentile(boot, 97.5)))
+    elif n_boot >= 20:
+        reason = "fewer than half of the bootstrap replicates diverge: no CI"
+    return DivergenceAngleFit(theta_AB, ci, A, m, reason)

@@ -117,9 +117,12 @@ def _bracket(fits):
 def fig04(fits, pv):
     ds, tr, rows = fits.get("fig04"), pv["transition"], []
     for entry in tr["theta_AB_deg"]:
-        D = float(entry["D_mm"])
-        rows.append(_theta_T_row(f"fig04.theta_AB.D{D:g}", "fig04", f"A–B transition angle (D = {D:g} mm)",
-                                 ds, D, float(entry["value"]), note="ours: θ_T of α(θ), where L* diverges"))
+        D, paper = float(entry["D_mm"]), float(entry["value"])
+        t = at(ds, "theta_AB", D_mm=D)
+        rows.append(row(f"fig04.theta_AB.D{D:g}", "fig04", f"A–B transition angle (D = {D:g} mm)", paper, t,
+                        "degree", f"±{TOLERANCES['theta_deg']}°", ok=abs_ok(t, paper, TOLERANCES["theta_deg"]),
+                        ci=ci_at(ds, "theta_AB", 1.0, D_mm=D),
+                        note="ours: where a fit of L* = A/(θ_AB − θ) diverges (Sec. III, Fig. 4)"))
     rows += _bracket(fits)
     p_paper = float(tr["L_star_exponent"]["value"])
     Ds = [] if ds is None else [float(d) * 1e3 for d in ds["D"].values]
