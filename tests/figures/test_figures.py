@@ -5,6 +5,7 @@ A changed figure fails with the RMS difference, and leaves <id>.png (actual), <i
     python -m incline.figures.baselines tests/data tests/baseline [FIG_ID ...]
 The test data are made by `python tests/data/make_test_data.py`.
 """
+import copy
 import io
 import os
 import shutil
@@ -22,7 +23,7 @@ from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.testing.compare import compare_images  # noqa: E402
 
 from incline import figures  # noqa: E402
-from incline.figures import baselines  # noqa: E402
+from incline.figures import _common, baselines  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 DATA = ROOT / "tests" / "data"
@@ -250,3 +251,64 @@ def test_captions_are_valid_rst():
         docutils_core.publish_parts(text, writer="html",
                                     settings_overrides={"warning_stream": warnings, "report_level": 1})
         assert warnings.getvalue() == "", f"{path.name}: {warnings.getvalue()}"
+
+
+# The paper layer: what each figure must draw of config/paper_values.yaml (a value to edit, and how).
+PAPER_EDITS = {
+    "fig01": (("histograms", "alpha_per_cm", 0, "value"), 2.0),
+    "fig02": (("transition", "theta_T_deg", 0, "value"), 1.1),
+    "fig03": None,   # the stochastic model: the paper prints no number (a note says so, as does the caption)
+    "fig04": (("transition", "theta_AB_deg", 0, "value"), 1.2),
+    "fig05": (("transition", "theta_AB_deg", 1, "value"), 1.1),
+    "fig06": (("table1", "rows", 5, "K_m_s2"), 2.0),
+    "fig07": (("energy", "linear_L_vs_Xi_above_cm", 0, "value"), 0.5),
+    "fig08": (("table1", "rows", 0, "K_m_s2"), 2.0),
+    "fig09": (("md", "linear_region_from_cm_s", "value"), 1.5),
+    "fig10": (("setup", "md_bed_grain_diameter_mm", "value"), 2.0),
+    "fig11": (("md", "rolling_onset_speed_cm_s", "value"), 1.5),
+    "fig12": (("md", "rolling_onset_speed_cm_s", "value"), 1.5),
+    "regime_map": (("transition", "theta_T_deg", 0, "value"), 1.1),
+    "energy_ledger": (("table1", "rows", 0, "K_m_s2"), 2.0),
+    "bed": (("setup", "surface_fraction", "value"), 0.9),
+}
+
+
+def paper_layer(fig):
+    """(kind, data) of every artist of the figure's paper layer, comparable between renderings."""
+    layer = []
+    for artist in _common.paper_artists(fig):
+        if hasattr(artist, "get_xydata"):
+            layer.append(("line", np.round(artist.get_xydata().astype(float), 9).tolist()))
+        else:
+            layer.append(("text", artist.get_text()))
+    return layer
+
+
+def test_every_figure_draws_the_paper():
+    """Every figure draws a paper layer from paper_values.yaml, named 'paper' in its legend (or a note
+    beginning 'paper:'), and draws none without the paper's values; Fig. 3's caption says why it has no number."""
+    assert set(PAPER_EDITS) == set(figures.FIGURES)
+    for fig_id in PAPER_EDITS:
+        layer = _common.paper_artists(rendered(fig_id))
+        assert layer, f"{fig_id} lost its paper layer"
+        assert all(str(a.get_label() if hasattr(a, "get_xydata") else a.get_text()).startswith(("paper", "_paper"))
+                   for a in layer), fig_id
+        legends = [t.get_text() for ax in rendered(fig_id).axes if ax.get_legend() for t in ax.get_legend().texts]
+        notes = [a for a in layer if not hasattr(a, "get_xydata")]
+        assert notes or any(t.startswith("paper") for t in legends), fig_id
+        assert _common.paper_artists(baselines.render(fig_id, DATA, paper={})) == [], fig_id
+    assert "no number" in (ROOT / "workflow" / "report" / "fig03.rst").read_text()
+
+
+@pytest.mark.parametrize("fig_id", [f for f, edit in PAPER_EDITS.items() if edit])
+def test_paper_layer_follows_paper_values(fig_id):
+    """Edit one of the figure's paper values in paper_values.yaml and its paper layer moves (and only it)."""
+    (path, factor) = PAPER_EDITS[fig_id]
+    paper = figures.read_paper_values(baselines.PAPER_VALUES)
+    edited = copy.deepcopy(paper)
+    node = edited
+    for key in path[:-1]:
+        node = node[key]
+    node[path[-1]] = float(node[path[-1]]) * factor
+    before, after = paper_layer(rendered(fig_id)), paper_layer(baselines.render(fig_id, DATA, paper=edited))
+    assert before and after and before != after

@@ -20,9 +20,9 @@ def figure_inputs(fig):
     options = config["figures"][fig]
     stamp = code("stages.figure", f"figures.{FIGURES[fig]}")
     if "traces" in options:
-        return {"traces": trace_paths(options["traces"]), "code": stamp}
+        return {"traces": trace_paths(options["traces"]), "paper": PAPER_VALUES, "code": stamp}
     name = options["campaign"]
-    return {"cube": f"results/cubes/{name}.nc", "fit": f"results/fits/{name}.nc", "code": stamp}
+    return {"cube": f"results/cubes/{name}.nc", "fit": f"results/fits/{name}.nc", "paper": PAPER_VALUES, "code": stamp}
 
 
 # One rule per paper figure, so each output carries its own report caption (captions take no wildcards).
@@ -54,6 +54,7 @@ for fig in (f for f in config["figures"] if f not in EXTRA_FIGURES):
 rule regime_map:
     input:
         fits=[f"results/fits/{name}.nc" for name in config["campaigns"]],
+        paper=PAPER_VALUES,
         code=code("stages.regime_map"),
     output:
         png=report("results/figures/regime_map.png", caption="../report/regime_map.rst", category="Extra figures"),
@@ -95,6 +96,7 @@ rule energy_ledger:
 rule bed_figure:
     input:
         bed=lambda w: grid.bed_file(config, w.bed),
+        paper=PAPER_VALUES,
         code=code("stages.bed_figure"),
     output:
         png=report("results/figures/bed_{bed}.png", caption="../report/bed.rst", category="Extra figures"),

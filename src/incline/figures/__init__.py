@@ -1,7 +1,8 @@
 """The paper's figures (and three it lacks), one module per figure, each with one plot(...) -> Figure.
 
-Public: FIGURES (figure id -> module name), plot_function(fig_id), style(), save(fig, png, pdf).
-A plot function takes the datasets (cube, fit, traces, bed) and plain options, reads no files,
+Public: FIGURES (figure id -> module name), plot_function(fig_id), style(), save(fig, png, pdf),
+read_paper_values(path). A plot function takes the datasets (cube, fit, traces, bed), plain options
+and `paper` (the parsed config/paper_values.yaml, drawn as the paper layer), reads no files,
 and draws in the one style sheet of the repository, incline.mplstyle. Data are SI; axes show the
 paper's units (mm, cm, degree, cm/s, cm^-1). save() writes deterministic bytes atomically.
 """
@@ -13,6 +14,7 @@ from pathlib import Path
 
 import matplotlib
 import matplotlib.style
+import yaml
 
 from incline import output
 
@@ -40,6 +42,11 @@ FIGURES = {
 def plot_function(fig_id):
     """The plot(...) function that draws figure fig_id (a key of FIGURES)."""
     return importlib.import_module(f"{__name__}.{FIGURES[fig_id]}").plot
+
+
+def read_paper_values(path):
+    """config/paper_values.yaml parsed: what every plot() takes as its `paper`."""
+    return yaml.safe_load(Path(path).read_text())
 
 
 @contextlib.contextmanager

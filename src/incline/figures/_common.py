@@ -1,8 +1,13 @@
-"""Shared pieces of the figure modules: the styled Figure factory, units, selections, markers.
+"""Shared pieces of the figure modules: the styled Figure factory, units, selections, markers, the
+one-panel preamble and finish, and the paper layer.
 
 The model curves come from incline.fit and the launch from incline.launch, never from here.
 
 Data are SI (angles in degrees); these helpers turn them into the paper's units for the axes.
+
+The paper layer: every figure draws the paper's published numbers (config/paper_values.yaml, handed to
+plot() as `paper`, the parsed file) in one language: black, dashed or dotted lines and star markers,
+labelled "paper: ...", under our data (PAPER_ZORDER), each artist with gid "paper" (paper_artists()).
 """
 import functools
 
@@ -25,6 +30,7 @@ PANEL_LETTERS = "abcdefghijklmnopqrstuvwxyz"
 # Paper symbols in axis labels and legends (mathtext, drawn with the style's DejaVu fonts)
 XI, VI, LSTAR, LMEAN = "$X_i$", "$V_i$", "$L^*$", r"$\tilde{L}$"
 THETA_T, V_L, V_MIN, L_0 = r"$\theta_T$", "$V_l$", r"$V_{\min}$", "$L_0$"
+THETA_AB = r"$\theta_{AB}$"
 
 
 def styled(plot):
@@ -41,6 +47,12 @@ def new_figure(nrows=1, ncols=1, figsize=None, **subplot_kw):
     fig = Figure(figsize=figsize)
     axes = fig.subplots(nrows, ncols, squeeze=False, **subplot_kw)
     return fig, axes
+
+
+PAPER_COLOR = "k"
+PAPER_ZORDER = 1.5     # above filled histograms (1), below our points and curves (2)
+PAPER_GID = "paper"
+PAPER_LINESTYLES = ["--", ":", "-.", (0, (6, 2, 1, 2))]
 
 
 def values(da):
@@ -168,7 +180,7 @@ def no_data(ax, text="no finite data"):
 
 def labelled(handles):
     """The handles that carry a label (for an explicitly ordered legend)."""
-    return [h for h in handles if h is not None and not str(h.get_label()).startswith("_")]
+    return [h for h in handles if h is not None and str(h.get_label() or "_").lstrip()[:1] not in ("_", "")]
 
 
 def trapped_distances(cube, **sel):
@@ -179,3 +191,105 @@ def trapped_distances(cube, **sel):
     trapped = L[(status == TRAPPED) & np.isfinite(L)]
     real = np.isfinite(status)
     return trapped, int(np.sum(real & (status != TRAPPED)))
+
+
+def single_panel(figsize=None):
+    """A one-panel Figure and its axes."""
+    fig, axes = new_figure(figsize=figsize)
+    return fig, axes[0, 0]
+
+
+def per_D(fit, markers=PAPER_MARKERS, reverse=False):
+    """(k, D, colour, marker keywords) for each D of the fit, in the paper's symbols (largest first
+    when reverse)."""
+    diameters = values(fit["D"])
+    for k, D in enumerate(diameters[::-1] if reverse else diameters):
+        color = f"C{k}"
+        marker, filled = marker_for_D(D, k, markers)
+        yield k, D, color, marker_kw(marker, filled, color)
+
+
+def finish(ax, xlabel, ylabel, axes_title, handles=None, **legend):
+    """Axis labels, the legend (of handles, in order, where given; legend keywords) and the axes' title."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(**({"handles": labelled(handles)} if handles is not None else {}), **legend)
+    ax.set_title(axes_title)
+
+
+def paper_entry(paper, *keys, default=None):
+    """paper[key0][key1]... (the parsed paper_values.yaml), default where any level is missing."""
+    node = paper
+    for key in keys:
+        if not isinstance(node, dict) or key not in node:
+            return default
+        node = node[key]
+    return node
+
+
+def paper_number(entry, default=np.nan):
+    """The float of a paper entry ({value: ...} or a number); default where it is not a number."""
+    value = entry.get("value") if isinstance(entry, dict) else entry
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        return float(default)
+
+
+def paper_row(rows, tol=None, **match):
+    """The entry of a list of paper rows nearest in each matched key (e.g. D_mm=10.3), or None when
+    none lies within tol of each (tol: key -> largest difference, default 0.15)."""
+    tol = tol or {}
+    best, best_distance = None, np.inf
+    for row in rows or []:
+        distance = 0.0
+        for key, want in match.items():
+            if key not in row:
+                distance = np.inf
+                break
+            gap = abs(float(row[key]) - float(want))
+            distance = distance + gap if gap <= tol.get(key, 0.15) else np.inf
+        if distance < best_distance:
+            best, best_distance = row, distance
+    return best
+
+
+def _paper_style(style, line=True):
+    base = dict(color=PAPER_COLOR, zorder=PAPER_ZORDER, gid=PAPER_GID)
+    base.update(dict(ls="--", lw=1.1) if line else dict(marker="*", ms=10, ls="none", markerfacecolor="white",
+                                                        markeredgewidth=1.0))
+    base.update(style)
+    return base
+
+
+def paper_line(ax, x, y, label, **style):
+    """The paper's curve or line (dashed black unless style says otherwise), under our data."""
+    return ax.plot(x, y, label=f"paper: {label}" if label else "_paper", **_paper_style(style))[0]
+
+
+def paper_points(ax, x, y, label, **style):
+    """The paper's numbers as black open stars, under our data."""
+    return ax.plot(np.atleast_1d(x), np.atleast_1d(y), label=f"paper: {label}" if label else "_paper",
+                   **_paper_style(style, line=False))[0]
+
+
+def paper_vline(ax, x, label, **style):
+    """A paper value on the x axis, as a vertical dashed black line."""
+    return ax.axvline(x, label=f"paper: {label}" if label else "_paper", **_paper_style(style))
+
+
+def paper_hline(ax, y, label, **style):
+    """A paper value on the y axis, as a horizontal dashed black line."""
+    return ax.axhline(y, label=f"paper: {label}" if label else "_paper", **_paper_style(style))
+
+
+def paper_note(ax, text, x=0.02, y=0.02, **kw):
+    """What the paper says where it gives no number to draw, in the paper's colour (axes coordinates unless
+    transform says otherwise)."""
+    kw = dict(dict(transform=ax.transAxes, fontsize=7, ha="left", va="bottom"), **kw)
+    return ax.text(x, y, f"paper: {text}", color=PAPER_COLOR, gid=PAPER_GID, zorder=PAPER_ZORDER, **kw)
+
+
+def paper_artists(fig):
+    """Every artist of the figure's paper layer (gid "paper")."""
+    return [a for ax in fig.axes for a in ax.get_children() if a.get_gid() == PAPER_GID]

@@ -1,7 +1,38 @@
-"""What the three trace figures (10–12) share: labels, line styles and the small-bounce onset."""
+"""What the three trace figures (10–12) share: labels, line styles, the small-bounce onset, one-panel
+set-up and the paper's rolling-onset speed (Sec. V: rolling starts near 7 cm/s)."""
 import numpy as np
 
-from incline.figures._common import CM, LINESTYLES, PANEL_LETTERS, values
+from incline.figures._common import (
+    CM,
+    LINESTYLES,
+    PANEL_LETTERS,
+    no_data,
+    paper_entry,
+    paper_number,
+    single_panel,
+    values,
+)
+
+
+def trace_panel(traces):
+    """(Figure, axes, traces as a list) of a one-panel trace figure; 'no traces' where there are none."""
+    traces = list(traces)
+    fig, ax = single_panel()
+    if not traces:
+        no_data(ax, "no traces")
+    return fig, ax, traces
+
+
+def rolling_onset_speed(paper):
+    """The paper's speed below which rolling starts (m/s; Sec. V, 'around 7 cm/s'), NaN without paper."""
+    return paper_number(paper_entry(paper, "md", "rolling_onset_speed_cm_s")) / CM
+
+
+def time_below(trace, speed):
+    """The first sampled time at which v_x has fallen below speed (m/s) after its start, NaN if never."""
+    vx, time = values(trace["vx"]), values(trace["time"])
+    below = np.flatnonzero(np.isfinite(vx) & (vx < speed))
+    return float(time[below[0]]) if np.isfinite(speed) and below.size else np.nan
 
 
 def launch_label(trace, k):

@@ -3,7 +3,8 @@
     python -m incline.figures.baselines tests/data tests/baseline [FIG_ID ...]
 
 CASES says which test files and options each figure id is drawn from (tests/data is made by
-tests/data/make_test_data.py). tests/figures/test_figures.py compares the same renderings with the
+tests/data/make_test_data.py); every figure also gets `paper`, config/paper_values.yaml parsed, as the
+workflow's figure stages hand it over. tests/figures/test_figures.py compares the same renderings with the
 baselines; run this command only when a figure is meant to change, and look at the new images.
 """
 import sys
@@ -15,13 +16,11 @@ matplotlib.use("Agg")
 
 import xarray as xr  # noqa: E402
 
-from incline.figures import FIGURES, plot_function, save  # noqa: E402
+from incline.figures import FIGURES, plot_function, read_paper_values, save  # noqa: E402
 
+PAPER_VALUES = Path(__file__).resolve().parents[3] / "config" / "paper_values.yaml"
 TRACES = ["trace_Vi20", "trace_Vi30", "trace_Vi40"]
 REGIME_CAMPAIGNS = ["alpha", "alpha_bds2d", "median", "two_speeds", "runup", "speeds", "md_energy"]
-
-# Table I's K (m s-2) by D (mm), as the energy_ledger stage reads it from config/paper_values.yaml
-PAPER_K = {2.0: 4.9, 3.0: 2.6, 4.7: 1.2, 6.3: 0.8, 7.1: 0.7, 10.3: 0.5}
 
 # figure id -> (kind, campaign or files, options), kind: "campaign", "cube", "traces", "fits" or "bed"
 CASES = {
@@ -38,13 +37,14 @@ CASES = {
     "fig11": ("traces", TRACES, {}),
     "fig12": ("traces", TRACES, {}),
     "regime_map": ("fits", REGIME_CAMPAIGNS, {}),
-    "energy_ledger": ("cube", "energy_ledger", {"paper_K": PAPER_K, "paper_theta": 2.0}),
+    "energy_ledger": ("cube", "energy_ledger", {}),
     "bed": ("bed", "sand_patch", {}),
 }
 
 
-def inputs(fig_id, data_dir):
-    """The positional arguments of figure fig_id's plot(), loaded from data_dir, and its options."""
+def inputs(fig_id, data_dir, paper=None):
+    """The positional arguments of figure fig_id's plot(), loaded from data_dir, and its options, with
+    paper (default: config/paper_values.yaml parsed) among them."""
     data_dir = Path(data_dir)
     kind, source, options = CASES[fig_id]
     if kind == "campaign":
@@ -59,12 +59,13 @@ def inputs(fig_id, data_dir):
     else:
         args = (xr.load_dataset(data_dir / "beds" / f"{source}.nc"),
                 xr.load_dataset(data_dir / "beds" / f"{source}_diagnostics.nc"))
-    return args, dict(options)
+    options = dict(options, paper=read_paper_values(PAPER_VALUES) if paper is None else paper)
+    return args, options
 
 
-def render(fig_id, data_dir):
-    """Figure fig_id drawn from the test data in data_dir."""
-    args, options = inputs(fig_id, data_dir)
+def render(fig_id, data_dir, paper=None):
+    """Figure fig_id drawn from the test data in data_dir (with paper, default paper_values.yaml)."""
+    args, options = inputs(fig_id, data_dir, paper)
     return plot_function(fig_id)(*args, **options)
 
 

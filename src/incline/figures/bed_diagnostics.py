@@ -3,12 +3,15 @@
 (a) top view of a patch of grains, coloured by the local bond order |ψ6|; (b) the radial distribution
 g(r); (c) the histogram of |ψ6| with the global order parameter; (d) the radii of the largest empty
 circles, in grain radii, the holes a ball can fall into.
+
+Paper layer: its surface fraction (≈ 0.8) on the top view's title line, and its grain radii (0.20–0.25 mm)
+as a band on the radius axis of (d)'s scale, both in the paper's colour.
 """
 import numpy as np
 from matplotlib.collections import PatchCollection
 from matplotlib.patches import Circle, Rectangle
 
-from incline.figures._common import MM, new_figure, no_data, styled, values
+from incline.figures._common import MM, new_figure, no_data, paper_entry, paper_note, paper_number, styled, values
 
 
 def _get(diagnostics, name):
@@ -26,8 +29,9 @@ def _attr_or_var(diagnostics, name):
 
 
 @styled
-def plot(bed, diagnostics, patch_mm=(8.0, 4.0)):
-    """Four panels from the bed Dataset and its diagnostics (a Dataset or a dict from diagnose(bed))."""
+def plot(bed, diagnostics, patch_mm=(8.0, 4.0), paper=None):
+    """Four panels from the bed Dataset and its diagnostics (a Dataset or a dict from diagnose(bed));
+    paper: the parsed paper_values.yaml."""
     fig, axes = new_figure(2, 2, figsize=(8.0, 6.4))
     (ax_top, ax_g), (ax_psi, ax_hole) = axes
     x, y, r = values(bed["x"]) * MM, values(bed["y"]) * MM, values(bed["r"]) * MM
@@ -57,6 +61,12 @@ def plot(bed, diagnostics, patch_mm=(8.0, 4.0)):
     fraction = _attr_or_var(diagnostics, "fraction")
     fraction = float(fraction) if fraction is not None else float(bed.attrs.get("fraction", np.nan))
     ax_top.set_title(f"(a) top view, area fraction {fraction:.3f}", loc="left")
+    paper_fraction = paper_number(paper_entry(paper, "setup", "surface_fraction"))
+    radii = paper_entry(paper, "setup", "grain_radius_mm", default={})
+    if np.isfinite(paper_fraction) or radii:
+        text = [f"surface fraction ≈ {paper_fraction:g}"] if np.isfinite(paper_fraction) else []
+        text += [f"grain radii {radii['min']:g}–{radii['max']:g} mm"] if radii else []
+        paper_note(ax_psi, ", ".join(text) + " (Sec. II)", x=0.02, y=0.9)
 
     g = _get(diagnostics, "g_r")
     r_bin = _get(diagnostics, "r_bin")

@@ -13,12 +13,16 @@ from matplotlib.ticker import FixedLocator, NullLocator
 from incline.figures._common import (
     CM,
     MM,
+    PAPER_GID,
+    PAPER_ZORDER,
     VI,
     XI,
     engine_title,
     nearest_values,
     new_figure,
     no_data,
+    paper_entry,
+    paper_number,
     pick,
     styled,
     values,
@@ -100,11 +104,13 @@ def _flight_table(rates, D_mm, residual_share):
 
 
 @styled
-def plot(cube, paper_K=None, paper_theta=2.0, theta=None, Xi_cm=(0.5, 4.5, 16.5), K_Xi_cm=(4.5, 16.5)):
+def plot(cube, paper=None, theta=None, Xi_cm=(0.5, 4.5, 16.5), K_Xi_cm=(4.5, 16.5)):
     """Energy lost per cm by channel vs D (mm) at the run-ups Xi_cm and between the pair K_Xi_cm, at one θ.
 
-    paper_K: Table I's K (m s-2) by D (mm), at paper_theta (degree); drawn where given.
+    paper: the parsed paper_values.yaml; its Table I K (m s-2) by D (mm), at its θ, drawn where given.
     """
+    paper_K = {float(row["D_mm"]): float(row["K_m_s2"]) for row in paper_entry(paper, "table1", "rows", default=[])}
+    paper_theta = paper_number(paper_entry(paper, "table1", "theta_deg"), 2.0)
     theta = pick(cube, "theta", theta)
     point = cube.sel(theta=[theta])
     D = values(cube["D"])
@@ -132,9 +138,11 @@ def plot(cube, paper_K=None, paper_theta=2.0, theta=None, Xi_cm=(0.5, 4.5, 16.5)
                             if min(abs(p - d) for p in paper_K) < 0.15 else np.nan for d in D_mm])
         comparators += [
             (f"paper, Table I (θ = {paper_theta:g}°):\n7/5 K + g sin θ, what a rolling\nball dissipates",
-             ledger.dissipation_of_K(K_paper, paper_theta), dict(color="k", ls="--", lw=1.2)),
-            ("paper: K (its friction F = mK)", K_paper, dict(color="k", ls=":", lw=1.2, marker="o", ms=4,
-                                                    markerfacecolor="k")),
+             ledger.dissipation_of_K(K_paper, paper_theta),
+             dict(color="k", ls="--", lw=1.2, gid=PAPER_GID, zorder=PAPER_ZORDER)),
+            ("paper: K (its friction F = mK)", K_paper, dict(color="k", ls=":", lw=1.2, marker="*", ms=7,
+                                                    markerfacecolor="white", gid=PAPER_GID,
+                                                    zorder=PAPER_ZORDER)),
         ]
     if has_ledger and has_stretch:
         K_ours = values(ledger.K_between(point, pair[0], pair[1]).isel(theta=0))

@@ -1,33 +1,33 @@
 """Fig. 5 (`dosvelo`): L* vs θ for one D and two launch speeds, with θ_T fitted for each speed.
 
 The claim it shows is that θ_T does not depend on V_i; both θ_T and their CIs are marked.
+
+Paper layer: its θ_AB for this D (4.4° for 3 mm), the same at both of its launch speeds (≈ 5 and 45 cm/s).
 """
 import numpy as np
 
-from incline.figures._common import CM, LSTAR, VI, XI, D_label, engine_title, labelled, new_figure, pick, styled, values
-from incline.figures.median_vs_theta import draw_median_curves
+from incline.figures import _common as c
+from incline.figures.median_vs_theta import draw_median_curves, draw_paper_theta_AB, median_panel
 
 
-@styled
-def plot(cube, fit, D=None, log=True):
-    """L* (cm) vs θ (degree) at one D (m; default the first) for every run-up X_i of the fit."""
-    D = pick(fit, "D", D)
-    fig, axes = new_figure(figsize=(6.4, 4.8))
-    ax = axes[0, 0]
-    thetas = values(fit["theta"])
+@c.styled
+def plot(cube, fit, D=None, log=True, paper=None):
+    """L* (cm) vs θ (degree) at one D (m; default the first) for every run-up X_i of the fit;
+    paper: the parsed paper_values.yaml."""
+    D = c.pick(fit, "D", D)
+    fig, ax, thetas = median_panel(fit, log)
     handles = []
-    for k, Xi in enumerate(values(fit["Xi"])):
+    for k, Xi in enumerate(c.values(fit["Xi"])):
         color = f"C{k}"
-        V = values(fit["V_i"].sel(D=D, Xi=Xi)) if "V_i" in fit else np.array([np.nan])
-        speed = f"{VI} ≈ {np.nanmean(V) * CM:.2g} cm/s, " if np.isfinite(V).any() else ""
-        marker = dict(marker="o", color=color, markeredgecolor=color,
-                      markerfacecolor=color if k % 2 else "white")
-        handles += draw_median_curves(ax, fit, thetas, color, f"{LSTAR}, {speed}{XI} = {Xi * CM:.2g} cm",
+        V = c.values(fit["V_i"].sel(D=D, Xi=Xi)) if "V_i" in fit else np.array([np.nan])
+        speed = f"{c.VI} ≈ {np.nanmean(V) * c.CM:.2g} cm/s, " if np.isfinite(V).any() else ""
+        marker = c.marker_kw("o", bool(k % 2), color)
+        handles += draw_median_curves(ax, fit, thetas, color, f"{c.LSTAR}, {speed}{c.XI} = {Xi * c.CM:.2g} cm",
                                       marker, row=k, D=D, Xi=Xi)
-    if log:
-        ax.set_yscale("log")
-    ax.set_xlabel("θ (degree)")
-    ax.set_ylabel(f"median stopping distance {LSTAR} (cm)")
-    ax.legend(handles=labelled(handles), loc="upper left", fontsize=7)
-    ax.set_title(engine_title(cube, f"{LSTAR} at two launch speeds, {D_label(D)}"))
+    speeds = c.paper_entry(paper, "transition", "theta_T_independent_of_Vi", "Vi_cm_s", default=[])
+    note = f", at {c.VI} ≈ {' and '.join(f'{v:g}' for v in speeds)} cm/s" if speeds else ""
+    handles += draw_paper_theta_AB(ax, paper, [D], note)
+    c.finish(ax, "θ (degree)", f"median stopping distance {c.LSTAR} (cm)",
+             c.engine_title(cube, f"{c.LSTAR} at two launch speeds, {c.D_label(D)}"), handles,
+             loc="upper left", fontsize=7)
     return fig

@@ -2,62 +2,61 @@
 
 L* is the Kaplan–Meier median of the fit file, with its CI as error bars; the curves are drawn below
 θ_T, where the fit applies, and θ_T is marked on the θ axis for each D.
+
+Paper layer: its A–B transition angles θ_AB (2.5° for 10.3 mm, 4.4° for 3 mm) for the D it gives them.
 """
 import numpy as np
 
-from incline.figures._common import (
-    CM,
-    FIG4_MARKERS,
-    LSTAR,
-    THETA_T,
-    XI,
-    D_label,
-    engine_title,
-    labelled,
-    mark_theta_T,
-    marker_for_D,
-    marker_kw,
-    new_figure,
-    pick,
-    point_errorbars,
-    scalar,
-    styled,
-    values,
-)
+from incline.figures import _common as c
 
 
 def draw_median_curves(ax, fit, thetas, color, label, marker, row=0, **sel):
     """The L* points of one (D, X_i) with error bars, the A/|θ − θ_T| fit and θ_T: the legend handles."""
-    L_star, yerr = point_errorbars(fit, "L_star", CM, **sel)
+    L_star, yerr = c.point_errorbars(fit, "L_star", c.CM, **sel)
     handles = [ax.errorbar(thetas, L_star, yerr=yerr, ls="none", label=label, **marker)]
-    theta_T = scalar(fit, "theta_T", **sel)
-    A = scalar(fit, "L_star_amplitude", **sel)
+    theta_T = c.scalar(fit, "theta_T", **sel)
+    A = c.scalar(fit, "L_star_amplitude", **sel)
     lo = float(np.min(thetas))
     if np.isfinite(theta_T) and np.isfinite(A) and theta_T > lo:
         grid = np.linspace(lo, theta_T - 0.03 * (theta_T - lo), 200)
-        handles += ax.plot(grid, A / np.abs(grid - theta_T) * CM, color=color, ls="-", lw=1.0,
-                           label=f"A/|θ − {THETA_T}|, A = {A * CM:.2g} cm·deg")
-    handles.append(mark_theta_T(ax, fit, color, row=row, **sel)[0])
+        handles += ax.plot(grid, A / np.abs(grid - theta_T) * c.CM, color=color, ls="-", lw=1.0,
+                           label=f"A/|θ − {c.THETA_T}|, A = {A * c.CM:.2g} cm·deg")
+    handles.append(c.mark_theta_T(ax, fit, color, row=row, **sel)[0])
     return handles
 
 
-@styled
-def plot(cube, fit, Xi=None, log=True):
-    """L* (cm) vs θ (degree) for every D of the fit at one run-up Xi (m; default the first)."""
-    Xi = pick(fit, "Xi", Xi)
-    fig, axes = new_figure(figsize=(6.4, 4.8))
-    ax = axes[0, 0]
-    thetas = values(fit["theta"])
+def draw_paper_theta_AB(ax, paper, D_values, note=""):
+    """The paper's θ_AB for each D it gives one (a dashed black line each, a line style per D)."""
     handles = []
-    for k, D in enumerate(values(fit["D"])[::-1]):
-        color = f"C{k}"
-        marker, filled = marker_for_D(D, k, FIG4_MARKERS)
-        handles += draw_median_curves(ax, fit, thetas, color, f"{LSTAR} (95% CI), {D_label(D)}",
-                                      marker_kw(marker, filled, color), row=k, D=D, Xi=Xi)
+    for k, D in enumerate(D_values):
+        row = c.paper_row(c.paper_entry(paper, "transition", "theta_AB_deg"), D_mm=D * c.MM)
+        if row:
+            value = c.paper_number(row)
+            handles.append(c.paper_vline(ax, value, f"{c.THETA_AB} = {value:g}° (D = {row['D_mm']:g} mm){note}",
+                                         ls=c.PAPER_LINESTYLES[k % len(c.PAPER_LINESTYLES)]))
+    return handles
+
+
+def median_panel(fit, log):
+    """The Figure, its axes and the θ grid of Figs. 4 and 5."""
+    fig, ax = c.single_panel(figsize=(6.4, 4.8))
     if log:
         ax.set_yscale("log")
-    ax.set_xlabel("θ (degree)")
-    ax.set_ylabel(f"median stopping distance {LSTAR} (cm)")
-    ax.legend(handles=labelled(handles), loc="upper left", fontsize=7)
-    ax.set_title(engine_title(cube, f"Median stopping distance, {XI} = {Xi * CM:.2g} cm"))
+    return fig, ax, c.values(fit["theta"])
+
+
+@c.styled
+def plot(cube, fit, Xi=None, log=True, paper=None):
+    """L* (cm) vs θ (degree) for every D of the fit at one run-up Xi (m; default the first);
+    paper: the parsed paper_values.yaml."""
+    Xi = c.pick(fit, "Xi", Xi)
+    fig, ax, thetas = median_panel(fit, log)
+    handles = []
+    for k, D, color, marker in c.per_D(fit, c.FIG4_MARKERS, reverse=True):
+        handles += draw_median_curves(ax, fit, thetas, color, f"{c.LSTAR} (95% CI), {c.D_label(D)}", marker,
+                                      row=k, D=D, Xi=Xi)
+    handles += draw_paper_theta_AB(ax, paper, c.values(fit["D"])[::-1])
+    c.finish(ax, "θ (degree)", f"median stopping distance {c.LSTAR} (cm)",
+             c.engine_title(cube, f"Median stopping distance, {c.XI} = {Xi * c.CM:.2g} cm"), handles,
+             loc="upper left", fontsize=7)
     return fig

@@ -2,10 +2,22 @@
 
 Colour is the fit file's regime flag (A trapped, B steady motion, C bouncing), marker shape the
 campaign; the fitted θ_T(D) with its CI is drawn over them. Points of several run-ups overlap.
+
+Paper layer: its θ_T (2 mm, a filled star) and θ_AB (3 and 10.3 mm, open stars) at their D.
 """
 import numpy as np
 
-from incline.figures._common import MM, new_figure, no_data, styled, values
+from incline.figures._common import MM, new_figure, no_data, paper_entry, paper_number, paper_points, styled, values
+
+
+def draw_paper(ax, paper):
+    """The paper's θ_T(D) and θ_AB(D) as stars (θ_T filled)."""
+    for key, name, face in (("theta_T_deg", r"$\theta_T$", "k"), ("theta_AB_deg", r"$\theta_{AB}$", "white")):
+        rows = paper_entry(paper, "transition", key, default=[])
+        if rows:
+            D_mm = [float(r["D_mm"]) for r in rows]
+            paper_points(ax, D_mm, [paper_number(r) for r in rows],
+                         f"{name} ({', '.join(f'{d:g}' for d in D_mm)} mm)", markerfacecolor=face)
 
 REGIME_COLORS = {"A": "#0072B2", "B": "#E69F00", "C": "#D55E00"}
 CAMPAIGN_MARKERS = "osD^v<>ph*"
@@ -24,8 +36,9 @@ def regime_names(fit):
 
 
 @styled
-def plot(fits):
-    """θ (degree) vs D (mm) for each campaign of fits (name -> fit Dataset), coloured by regime."""
+def plot(fits, paper=None):
+    """θ (degree) vs D (mm) for each campaign of fits (name -> fit Dataset), coloured by regime;
+    paper: the parsed paper_values.yaml."""
     fig, axes = new_figure(figsize=(6.4, 4.8))
     ax = axes[0, 0]
     seen = set()
@@ -66,6 +79,7 @@ def plot(fits):
                 seen.add("theta_T")
     if not seen:
         no_data(ax, "no regime flags")
+    draw_paper(ax, paper)
     for label, color in REGIME_COLORS.items():
         if label in seen:
             words = meanings.get(label, "")

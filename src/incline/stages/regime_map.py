@@ -1,6 +1,7 @@
 """Stage regime_map: the regimes (A trapped, B steady motion, C bouncing) of every campaign's points.
 
-inputs: fits (one per campaign); outputs: png, pdf; params: campaigns (their names, in the order of fits).
+inputs: fits (one per campaign), paper (config/paper_values.yaml, the paper layer);
+outputs: png, pdf; params: campaigns (their names, in the order of fits).
 """
 
 from incline import figures
@@ -13,4 +14,5 @@ from incline.stages._job import paths, stage
 def run(inputs, outputs, params, log):
     named = zip(params["campaigns"], paths(inputs["fits"]), strict=True)
     fits = {name: load_netcdf(path, "fit") for name, path in named}
-    figures.save(regime_map.plot(fits), outputs["png"], outputs["pdf"])
+    figure = regime_map.plot(fits, paper=figures.read_paper_values(inputs["paper"]))
+    figures.save(figure, outputs["png"], outputs["pdf"])
