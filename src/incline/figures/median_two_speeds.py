@@ -7,7 +7,7 @@ Paper layer: its θ_AB for this D (4.4° for 3 mm), the same at both of its laun
 import numpy as np
 
 from incline.figures import _common as c
-from incline.figures.median_vs_theta import draw_median_curves, draw_paper_theta_AB, median_panel
+from incline.figures.median_vs_theta import median_figure
 
 
 @c.styled
@@ -15,19 +15,13 @@ def plot(cube, fit, D=None, log=True, paper=None):
     """L* (cm) vs θ (degree) at one D (m; default the first) for every run-up X_i of the fit;
     paper: the parsed paper_values.yaml."""
     D = c.pick(fit, "D", D)
-    fig, ax, thetas = median_panel(fit, log)
-    handles = []
+    curves = []
     for k, Xi in enumerate(c.values(fit["Xi"])):
         color = f"C{k}"
         V = c.values(fit["V_i"].sel(D=D, Xi=Xi)) if "V_i" in fit else np.array([np.nan])
         speed = f"{c.VI} ≈ {np.nanmean(V) * c.CM:.2g} cm/s, " if np.isfinite(V).any() else ""
-        marker = c.marker_kw("o", bool(k % 2), color)
-        handles += draw_median_curves(ax, fit, thetas, color, f"{c.LSTAR}, {speed}{c.XI} = {Xi * c.CM:.2g} cm",
-                                      marker, row=k, D=D, Xi=Xi)
+        curves.append((f"{c.LSTAR}, {speed}{c.XI} = {Xi * c.CM:.2g} cm", color, c.marker_kw("o", bool(k % 2), color),
+                       dict(D=D, Xi=Xi)))
     speeds = c.paper_entry(paper, "transition", "theta_T_independent_of_Vi", "Vi_cm_s", default=[])
     note = f", at {c.VI} ≈ {' and '.join(f'{v:g}' for v in speeds)} cm/s" if speeds else ""
-    handles += draw_paper_theta_AB(ax, paper, [D], note)
-    c.finish(ax, "θ (degree)", f"median stopping distance {c.LSTAR} (cm)",
-             c.engine_title(cube, f"{c.LSTAR} at two launch speeds, {c.D_label(D)}"), handles,
-             loc="upper left", fontsize=7)
-    return fig
+    return median_figure(cube, fit, curves, log, paper, [D], f"{c.LSTAR} at two launch speeds, {c.D_label(D)}", note)

@@ -37,12 +37,20 @@ def draw_paper_theta_AB(ax, paper, D_values, note=""):
     return handles
 
 
-def median_panel(fit, log):
-    """The Figure, its axes and the θ grid of Figs. 4 and 5."""
+def median_figure(cube, fit, curves, log, paper, paper_D, title, note=""):
+    """Figs. 4 and 5: one L* curve per (label, colour, marker keywords, selection) of curves, θ_T of each,
+    the paper's θ_AB for the diameters paper_D (m), on a log L* axis unless log is False."""
     fig, ax = c.single_panel(figsize=(6.4, 4.8))
-    if log:
+    if log:   # before the data: an axis with no positive value then keeps its default limits
         ax.set_yscale("log")
-    return fig, ax, c.values(fit["theta"])
+    thetas = c.values(fit["theta"])
+    handles = []
+    for k, (label, color, marker, sel) in enumerate(curves):
+        handles += draw_median_curves(ax, fit, thetas, color, label, marker, row=k, **sel)
+    handles += draw_paper_theta_AB(ax, paper, paper_D, note)
+    c.finish(ax, "θ (degree)", f"median stopping distance {c.LSTAR} (cm)", c.engine_title(cube, title), handles,
+             loc="upper left", fontsize=7)
+    return fig
 
 
 @c.styled
@@ -50,13 +58,7 @@ def plot(cube, fit, Xi=None, log=True, paper=None):
     """L* (cm) vs θ (degree) for every D of the fit at one run-up Xi (m; default the first);
     paper: the parsed paper_values.yaml."""
     Xi = c.pick(fit, "Xi", Xi)
-    fig, ax, thetas = median_panel(fit, log)
-    handles = []
-    for k, D, color, marker in c.per_D(fit, c.FIG4_MARKERS, reverse=True):
-        handles += draw_median_curves(ax, fit, thetas, color, f"{c.LSTAR} (95% CI), {c.D_label(D)}", marker,
-                                      row=k, D=D, Xi=Xi)
-    handles += draw_paper_theta_AB(ax, paper, c.values(fit["D"])[::-1])
-    c.finish(ax, "θ (degree)", f"median stopping distance {c.LSTAR} (cm)",
-             c.engine_title(cube, f"Median stopping distance, {c.XI} = {Xi * c.CM:.2g} cm"), handles,
-             loc="upper left", fontsize=7)
-    return fig
+    curves = [(f"{c.LSTAR} (95% CI), {c.D_label(D)}", color, marker, dict(D=D, Xi=Xi))
+              for _, D, color, marker in c.per_D(fit, c.FIG4_MARKERS, reverse=True)]
+    return median_figure(cube, fit, curves, log, paper, c.values(fit["D"])[::-1],
+                         f"Median stopping distance, {c.XI} = {Xi * c.CM:.2g} cm")
