@@ -1,4 +1,5 @@
-"""Table I of the paper: K(D) and V_l(D) at θ = 2°, ours (with 95% CIs) beside the paper's, plus a, V_min.
+"""Table I of the paper: K(D) and V_l(D) at θ = 2°, ours (with 95% CIs) beside the paper's and their ratio
+ours / paper, plus a, V_min.
 
 Public: table1.
 Tables are for readers, so they speak the paper's units (mm, m/s², cm/s, s⁻¹); the fit file stays SI.
@@ -31,6 +32,12 @@ def _with_ci(v, lo, hi):
         return "—"
     ci = f" [{_num(lo)}, {_num(hi)}]" if np.isfinite(lo) and np.isfinite(hi) else ""
     return f"{_num(v)}{ci}"
+
+
+def _ratio(row, name):
+    """Ours / the paper's for K or V_l (NaN where either is missing)."""
+    ours, theirs = _get(row, name), row.get(f"{name}_paper", math.nan)
+    return ours / theirs if np.isfinite(ours) and np.isfinite(theirs) and theirs != 0 else math.nan
 
 
 def _rows(fit_ds, paper_rows):
@@ -75,12 +82,13 @@ def table1(fit_ds, paper_rows, paper_a=0.03):
     w = csv.writer(buf, lineterminator="\n")
     header = ["D_mm", "K_paper_m_s2", "K_m_s2", "K_ci_low", "K_ci_high", "V_l_paper_cm_s", "V_l_cm_s",
               "V_l_ci_low", "V_l_ci_high", "a_per_s", "a_ci_low", "a_ci_high", "V_min_cm_s", "V_min_ci_low",
-              "V_min_ci_high", "status", "V_min_flag"]
+              "V_min_ci_high", "status", "V_min_flag", "K_ratio", "V_l_ratio"]
     w.writerow(header)
     for r in rows:
         ours = [_num(_get(r, p + end)) for p in ("K", "V_l", "a", "V_min") for end in ("", "_lo", "_hi")]
         w.writerow([_num(r["D_mm"]), _num(r["K_paper"]), *ours[:3], _num(r["V_l_paper"]), *ours[3:],
-                    "run" if r["run"] else "not run", FLAG_WORDS[r.get("V_min_flag", 0)]])
+                    "run" if r["run"] else "not run", FLAG_WORDS[r.get("V_min_flag", 0)],
+                    _num(_ratio(r, "K")), _num(_ratio(r, "V_l"))])
 
     note = (f"θ = 2°. Ours: 95% bootstrap CIs in brackets. The paper takes a = {paper_a} s⁻¹ and "
             "V_min ≈ 0 from D = 10.3 mm for every D; its a contradicts its own distances: with V_l = "
@@ -94,18 +102,19 @@ def table1(fit_ds, paper_rows, paper_a=0.03):
             ours = [_with_ci(_get(r, p), _get(r, p + "_lo"), _get(r, p + "_hi"))
                     for p in ("K", "V_l", "a", "V_min")]
             ours[3] += FLAG_MARKS[r.get("V_min_flag", 0)]
-        cells.append([_num(r["D_mm"]), _num(r["K_paper"]) or "—", ours[0], _num(r["V_l_paper"]) or "—",
-                      ours[1], ours[2], ours[3]])
-    md_head = ["D (mm)", "K paper (m/s²)", "K ours (m/s²)", "V_l paper (cm/s)", "V_l ours (cm/s)",
-               "a ours (s⁻¹)", "V_min ours (cm/s)"]
+        ratios = [f"{x:.2f}" if np.isfinite(x) else "—" for x in (_ratio(r, "K"), _ratio(r, "V_l"))]
+        cells.append([_num(r["D_mm"]), _num(r["K_paper"]) or "—", ours[0], ratios[0], _num(r["V_l_paper"]) or "—",
+                      ours[1], ratios[1], ours[2], ours[3]])
+    md_head = ["D (mm)", "K paper (m/s²)", "K ours (m/s²)", "K ours/paper", "V_l paper (cm/s)", "V_l ours (cm/s)",
+               "V_l ours/paper", "a ours (s⁻¹)", "V_min ours (cm/s)"]
     md = ["| " + " | ".join(md_head) + " |", "|" + "---|" * len(md_head)]
     md += ["| " + " | ".join(c) + " |" for c in cells]
     flag_note = " ".join(FLAG_NOTES[f] for f in sorted({r.get("V_min_flag", 0) for r in rows} - {0}))
     note = f"{note} {flag_note}".strip()
     md += ["", note, ""]
 
-    tex_head = [r"$D$ (mm)", r"$K$ paper (m\,s$^{-2}$)", r"$K$ ours", r"$V_l$ paper (cm\,s$^{-1}$)",
-                r"$V_l$ ours", r"$a$ ours (s$^{-1}$)", r"$V_{min}$ ours (cm\,s$^{-1}$)"]
+    tex_head = [r"$D$ (mm)", r"$K$ paper (m\,s$^{-2}$)", r"$K$ ours", "ours/paper", r"$V_l$ paper (cm\,s$^{-1}$)",
+                r"$V_l$ ours", "ours/paper", r"$a$ ours (s$^{-1}$)", r"$V_{min}$ ours (cm\,s$^{-1}$)"]
     tex = [r"\begin{tabular}{l" + "c" * (len(tex_head) - 1) + "}", r"\hline",
            " & ".join(tex_head) + r" \\", r"\hline"]
     for c in cells:
