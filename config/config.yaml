@@ -216,6 +216,7 @@ calibration:
     # trapped fraction's 0.5 crossing at X_i 4.5 cm. K(3 mm) is not a target: no parameter of the map moves it by
     # more than 0.22 tolerance per step (a model-form finding, docs/sensitivity.md).
     output_dir: results/calibration/gauss_newton
+    draws: [0, 2, 3, 4]    # other draws of the bed in the first map (beds.sand.seed is 1): their spread enters sigma
     iterations: 4          # at most this many steps; the last proposal is then simulated and judged
     min_gain: 1.0          # converged: the step would lower the loss by < 1, or moves every parameter < its 1 sigma
     missing_penalty: 100   # a target the check point cannot measure (a 10-sigma miss)
@@ -274,6 +275,7 @@ sensitivity:
   seed: 19980503         # the balls' draws, keyed on the condition only: the same at every point
   n_boot: 50             # alpha replicates per condition (theta_T's CI in the point files)
   n_resample: 200        # paired bootstrap over balls, jointly across each parameter's arms and the default
+  draws: [0, 2, 3, 4]    # the default point on other draws of the bed (beds.sand.seed is 1): each row's spread
   parameters:            # relative: x0 (1 +- step); absolute: x0 +- step; log: x0 * step^+-1
     e_n: {paths: [beds.sand.contact.e_n], kind: relative, step: 0.2}
     mu: {paths: [beds.sand.contact.mu], kind: relative, step: 0.2, default: engines.dem3d.mu}

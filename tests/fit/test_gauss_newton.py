@@ -36,6 +36,27 @@ def test_recovers_the_step_of_a_linear_model():
     np.testing.assert_allclose(out["covariance"], np.linalg.inv(A.T @ A), rtol=1e-10)
 
 
+def test_the_spread_over_draws_widens_the_parameters_and_the_bands():
+    """One parameter, one target with J = 2, σ = 0.5: the targets' variance of the step is (σ/J)² = 1/16;
+    a spread of 0.3 over draws adds (0.3/J)² = 0.0225, and a validation row's band adds its own spread."""
+    ds = fake_map([[2.0], [1.0]], [1.0, 0.0], ["t", "v"], ["a"])
+    targets = {"t": {"target": 2.0, "sigma": 0.5}}
+    plain = gauss_newton.step(ds, targets, ["a"], {})
+    spread = gauss_newton.step(ds, targets, ["a"], {}, draw_sd={"t": 0.3, "v": 0.4})
+    assert plain["covariance"][0, 0] == pytest.approx(1 / 16, rel=1e-12)
+    assert spread["covariance_targets"][0, 0] == pytest.approx(1 / 16, rel=1e-12)
+    assert spread["covariance"][0, 0] == pytest.approx(1 / 16 + 0.0225, rel=1e-12)
+    np.testing.assert_allclose(spread["delta"], plain["delta"])          # the step itself is the targets'
+    assert spread["band"]["v"] == pytest.approx(np.sqrt(1 / 16 + 0.0225 + 0.16), rel=1e-12)
+
+
+def test_map_config_runs_the_draws_in_the_first_map_only():
+    config = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").read_text())
+    draws = config["calibration"]["gauss_newton"]["draws"]
+    assert gauss_newton.map_config(config, {}, 0)["sensitivity"]["draws"] == draws
+    assert "draws" not in gauss_newton.map_config(config, {}, 1)["sensitivity"]
+
+
 def test_bounds_and_log_rows():
     """A bound the unbounded optimum violates is active at the solution; a log row fits ln f."""
     rows, parameters = ["k", "t"], ["a", "b"]

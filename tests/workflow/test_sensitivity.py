@@ -18,7 +18,7 @@ def test_dry_run_plans_the_map_and_rule_all_does_not(workflow_copy):
     jobs = planned(workflow_copy, "sensitivity")
     points = {out for rule, out in jobs if rule == "sensitivity_point"}
     arms = sum(len(a) for a in sensitivity_map.parameters(config).values())
-    assert len(points) == 1 + arms
+    assert len(points) == 1 + arms + len(config["sensitivity"].get("draws", []))
     assert "results/sensitivity/points/base.nc" in points and "results/sensitivity/points/holes__up.nc" in points
     assert {rule for rule, _ in jobs} == {"sensitivity_bed", "sensitivity_point", "sensitivity_gather",
                                           "code_stamp"}
@@ -26,19 +26,19 @@ def test_dry_run_plans_the_map_and_rule_all_does_not(workflow_copy):
                                                                "sensitivity_bed"}
 
 
-def test_the_realisations_overlay_plans_the_default_point_on_other_draws_of_the_bed(workflow_copy):
-    """config/realisations.yaml: its points run on beds that differ from the default's in the seed alone."""
-    targets = [f"results/realisations/points/{p}.nc" for p in ("seed_1__down", "seed_1__up", "seed_2__up",
-                                                                 "seed_3__up")]
-    jobs = planned(workflow_copy, *targets, "--configfile", "config/realisations.yaml")
-    assert {out for rule, out in jobs if rule == "sensitivity_point"} == set(targets)
-    assert len({out for rule, out in jobs if rule == "sensitivity_bed"}) == 4
-    overlay = yaml.safe_load((workflow_copy / "config" / "realisations.yaml").read_text())
+def test_the_draws_plan_the_default_point_on_other_draws_of_the_bed(workflow_copy):
+    """sensitivity.draws: one point per seed, each on a bed that differs from the base's in its seed alone."""
     config = read_config(workflow_copy)
-    config["sensitivity"]["parameters"] = overlay["sensitivity"]["parameters"]
-    seeds = sorted(dict(step.values)["beds.sand.seed"] for arms in sensitivity_map.parameters(config).values()
-                   for step in arms.values())
-    assert seeds == [0, 2, 3, 4]
+    draws = config["sensitivity"]["draws"]
+    assert len(draws) >= 4 and config["beds"]["sand"]["seed"] not in draws
+    jobs = planned(workflow_copy, "sensitivity")
+    points = {out for rule, out in jobs if rule == "sensitivity_point"}
+    assert {f"results/sensitivity/points/draw__seed{s}.nc" for s in draws} <= points
+    every = sensitivity_map.points(config)
+    for seed in draws:
+        overrides = dict(every[f"draw__seed{seed}"].overrides)
+        assert overrides.pop("beds.sand.seed") == seed
+        assert overrides == dict(every["base"].overrides)
 
 
 def test_an_unknown_parameter_path_fails_before_any_job(workflow_copy):
@@ -68,8 +68,10 @@ def test_tiny_sensitivity_end_to_end(tmp_path):
                  "passes_at_default", "central_over_tolerance", "ci_spans_zero"):
         assert name in jac, name
     assert jac.attrs["Conventions"].startswith("CF") and jac.attrs["git_commit"]
+    assert "draw__seed3" in jac["point"].values and jac.attrs["draws"] == 2 and "draw_sd_over_tolerance" in jac
     assert (out / "heatmap.png").stat().st_size > 10_000
     text = (out / "summary.md").read_text()
+    assert "## The spread over the bed's draws" in text
     assert "## Rows the reduced campaign set cannot cover" in text and "traces.*" in text
     assert "Nothing to be done" in snakemake(workdir, "-n", "sensitivity").output
 
@@ -86,7 +88,7 @@ def test_calibrate_plans_the_first_iteration_s_map_then_its_step_and_the_result(
     sens = {name: specs[name] for name in protocol["parameters"]}
     arms = sum(len(a) for a in sensitivity_map.parameters({**config, "sensitivity": {**config["sensitivity"],
                                                                                   "parameters": sens}}).values())
-    assert len(points) == 1 + arms
+    assert len(points) == 1 + arms + len(protocol["draws"])
     assert all(p.startswith("results/calibration/gauss_newton/iter0/points/") for p in points)
     assert ("calibration_check", "results/calibration/gauss_newton/iter0/check.yaml") in jobs
     assert ("calibration_step", "results/calibration/gauss_newton/iter0/step.yaml") in jobs

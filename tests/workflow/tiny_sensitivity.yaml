@@ -5,6 +5,7 @@ sensitivity:
   seed: 5
   n_boot: 10
   n_resample: 20
+  draws: [3]             # one other draw of the md bed (seed 2)
   parameters:
     e_n: {paths: [beds.md.contact.e_n], kind: relative, step: 0.2, default: engines.dem3d.e_n}
     height_jitter: {paths: [beds.md.height_jitter_mm], kind: absolute, step: 0.1, bounds: [0, null]}

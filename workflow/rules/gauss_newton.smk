@@ -20,7 +20,7 @@ def gn_config(iteration):
     if k > 0:
         step = checkpoints.calibration_step.get(iteration=str(k - 1)).output.step
         values = yaml.safe_load(open(step).read())["values"]
-    return gauss_newton.map_config(config, values)
+    return gauss_newton.map_config(config, values, k)
 
 
 def gn_candidate(w):
@@ -63,6 +63,11 @@ def gn_centre_map(w):
         return f"{GN_DIR}/iter0/jacobian.nc"
     verdict = checkpoints.calibration_check.get(iteration=w.iteration).output.check
     return f"{GN_DIR}/iter{yaml.safe_load(open(verdict).read())['centre']}/jacobian.nc"
+
+
+def gn_draws_map(w):
+    """The first map, whose draws of the bed give every step the targets' spread (none without draws)."""
+    return {"draws": f"{GN_DIR}/iter0/jacobian.nc"} if GAUSS_NEWTON.get("draws") else {}
 
 
 def gn_previous_check(w):
@@ -154,6 +159,7 @@ checkpoint calibration_check:
 
 checkpoint calibration_step:
     input:
+        unpack(gn_draws_map),
         jacobian=gn_centre_map,
         check=f"{GN_DIR}/iter{{iteration}}/check.yaml",
         code=code("stages.calibration_step"),

@@ -191,6 +191,11 @@ properties:
           iterations: {type: integer, minimum: 1, maximum: 10}
           min_gain: {type: number, minimum: 0, default: 1.0}
           missing_penalty: {$ref: "#/$defs/positive", default: 100}
+          draws:
+            type: array
+            items: {type: integer, minimum: 0}
+            uniqueItems: true
+            description: "bed seeds mapped beside the first centre: the targets' spread over draws enters every step's sigma"
           band_rows:
             type: array
             items: {type: string}
@@ -315,6 +320,11 @@ properties:
       n_boot: {type: integer, minimum: 0, default: 50, description: "bootstrap replicates of alpha per condition (theta_T's CI in the point files)"}
       n_resample: {type: integer, minimum: 0, default: 200,
                    description: "paired bootstrap replicates over balls for the CIs of the changes"}
+      draws:
+        type: array
+        items: {type: integer, minimum: 0}
+        uniqueItems: true
+        description: "other draws of the bed: the default point with only beds.<bed>.seed set to each (the spread over draws)"
       parameters:
         type: object
         minProperties: 1

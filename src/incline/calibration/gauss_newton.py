@@ -11,6 +11,9 @@ from the targets' σ; carried through J it is the band every other row of the ma
 f0 + J Δ ± sqrt(diag(J C Jᵀ)).
 The linearisation is only as good as the map's steps are small; a proposal is checked by simulating it.
 
+The first map also runs other draws of the bed (the protocol's `draws`): the targets' spread over them
+widens the parameters' covariance, and every row's band adds its own.
+
 The search iterates (`snakemake calibrate`) as damped Gauss–Newton with backtracking: the step from
 the centre's map, times the damping factor (1 after a point is accepted), proposes a point; the point is
 simulated (the base point of the next map) and judged (judge): accepted if it lowers the centre's
@@ -41,13 +44,19 @@ def jacobian(ds, rows, parameters):
     return f0, J
 
 
-def step(ds, targets, parameters, bounds, damping=1.0):
+def step(ds, targets, parameters, bounds, damping=1.0, draw_sd=None):
     """The Gauss–Newton step from the map ds for targets {row: {target, sigma, log}} and parameters
     (their map steps; bounds {parameter: (low, high)} in steps, None for open), times damping.
 
-    Returns a dict: delta (the damped step, in map steps), delta_full, covariance, loss_before,
-    loss_predicted (at delta), loss_predicted_full, and for every row of the map its predicted value at
-    delta and band (a row the map could not resolve for some parameter: NaN).
+    draw_sd: {row: standard deviation over the bed's draws} (a map's `draw_sd`), or None. The targets' spread
+    over draws then enters the parameters' covariance as well as their σ: C = (AᵀA)⁻¹ + G S Gᵀ, with
+    G = (AᵀA)⁻¹Aᵀ the step's response to the residuals and S the draws' variances in σ units; every row's
+    band adds its own spread over draws, so a validation row's band is what another draw may show.
+
+    Returns a dict: delta (the damped step, in map steps), delta_full, covariance (the targets' and the
+    draws'), covariance_targets, loss_before, loss_predicted (at delta), loss_predicted_full, and for every
+    row of the map its predicted value at delta and band (a row the map could not resolve for some
+    parameter: NaN).
     """
     rows = list(targets)
     f0, J = jacobian(ds, rows, parameters)
@@ -67,13 +76,21 @@ def step(ds, targets, parameters, bounds, damping=1.0):
     hi = np.array([np.inf if bounds.get(p, (None, None))[1] is None else bounds[p][1] for p in parameters])
     fit = lsq_linear(A, -residual0, bounds=(lo, hi), method="bvls")
     delta = damping * fit.x
-    covariance = np.linalg.pinv(A.T @ A)
+    covariance_targets = np.linalg.pinv(A.T @ A)
     all_rows = [str(r) for r in ds["row"].values]
+    spread = np.zeros(len(all_rows)) if draw_sd is None else np.array(
+        [float(draw_sd.get(r, math.nan)) for r in all_rows])
+    spread = np.where(np.isfinite(spread), spread, 0.0)
+    at = [all_rows.index(r) for r in rows]
+    target_spread = np.where(log, spread[at] / np.abs(f0), spread[at]) / scale   # in σ units (log rows: ln f)
+    response = covariance_targets @ A.T
+    covariance = covariance_targets + response @ np.diag(target_spread**2) @ response.T
     g0, G = jacobian(ds, all_rows, parameters)
-    band = np.sqrt(np.einsum("ij,jk,ik->i", G, covariance, G))
+    band = np.sqrt(np.einsum("ij,jk,ik->i", G, covariance, G) + spread**2)
     return {
         "rows": rows, "parameters": list(parameters), "delta": delta, "delta_full": fit.x,
-        "covariance": covariance, "loss_before": float(residual0 @ residual0),
+        "covariance": covariance, "covariance_targets": covariance_targets,
+        "loss_before": float(residual0 @ residual0),
         "loss_predicted": float(np.sum((residual0 + A @ delta) ** 2)),
         "loss_predicted_full": float(np.sum((residual0 + A @ fit.x) ** 2)),
         "predicted": dict(zip(all_rows, g0 + G @ delta, strict=True)),
@@ -173,9 +190,11 @@ def judge(iteration, loss_here, previous=None):
             "damping": 1.0 if accepted else previous["damping"] / 2}
 
 
-def map_config(config, values=None):
+def map_config(config, values=None, iteration=0):
     """The config one iteration's map runs on: config moved to `values` ({dotted path: value}) with its
-    `sensitivity` section cut to the protocol's parameters and to its targets' and band rows' metrics."""
+    `sensitivity` section cut to the protocol's parameters and to its targets' and band rows' metrics.
+    The first map (iteration 0) also runs the protocol's other draws of the bed (`draws`); the later maps
+    run none, their steps taking the first map's spread over draws."""
     protocol = config["calibration"]["gauss_newton"]
     out = copy.deepcopy(config)
     for path, value in (values or {}).items():
@@ -185,6 +204,9 @@ def map_config(config, values=None):
     sens["parameters"] = {p: sens["parameters"][p] for p in protocol["parameters"]}
     sens["metrics"] = {r: sens["metrics"][r] for r in rows}
     sens["not_covered"] = {}
+    sens.pop("draws", None)
+    if int(iteration) == 0 and protocol.get("draws"):
+        sens["draws"] = list(protocol["draws"])
     return out
 
 

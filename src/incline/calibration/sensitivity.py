@@ -32,6 +32,7 @@ from . import stage
 ARMS = ("down", "up")
 _TAILS = ("theta_T", "alpha", "peak")   # the kinds that read a condition's α or its peak
 BASE = "base"
+DRAW = "draw"       # the other draws of the bed: points draw__seed{k}
 _SIG = 12   # significant digits of a stepped value (0.3 · 1.2 is 0.36, not 0.36000000000000004)
 _TO_SCORECARD = {"K": 1.0, "V_l": 1e2, "theta_T": 1.0, "theta_AB": 1.0, "alpha": 1e-2, "peak": 1.0,
                  "travel": 1e2, "trapped_fraction": 1.0}
@@ -116,14 +117,24 @@ def base_overrides(config):
     return tuple(out)
 
 
+def draw_point(seed):
+    """The point name of the bed's draw `seed`."""
+    return f"{DRAW}__seed{int(seed)}"
+
+
 def points(config):
-    """The map's candidates by name: the base point, then each parameter's arms (down, up)."""
+    """The map's candidates by name: the base point, each parameter's arms (down, up), then the other
+    draws of the bed (`sensitivity.draws`): the base point with only the bed's seed changed."""
     out = {BASE: cands.Candidate(BASE, BASE, "", base_overrides(config), "sensitivity")}
     for name, arms in parameters(config).items():
         for arm in ARMS:
             if arm in arms:
                 point = f"{name}__{arm}"
                 out[point] = cands.Candidate(point, name, "", arms[arm].values, "sensitivity")
+    seed_path = f"beds.{config['sensitivity']['bed']}.seed"
+    for seed in config["sensitivity"].get("draws", []):
+        out[draw_point(seed)] = cands.Candidate(draw_point(seed), DRAW, "",
+                                                base_overrides(config) + ((seed_path, int(seed)),), "sensitivity")
     return out
 
 
@@ -142,8 +153,8 @@ def check(config, validate=None):
                                f" (have: {', '.join(config['beds'])})")
     for name, spec in sens["parameters"].items():
         where = f"sensitivity.parameters.{name}"
-        if BASE == name or "__" in name:
-            raise grid.ConfigError(f"{where}: the name may not be {BASE!r} nor contain '__'")
+        if name in (BASE, DRAW) or "__" in name:
+            raise grid.ConfigError(f"{where}: the name may not be {BASE!r} or {DRAW!r} nor contain '__'")
         if len(spec.get("signs", spec["paths"])) != len(spec["paths"]):
             raise grid.ConfigError(f"{where}.signs: one sign per path ({len(spec['paths'])})")
         if spec["kind"] == "log" and spec["step"] <= 1:
@@ -155,10 +166,14 @@ def check(config, validate=None):
         if spec["kind"] not in _TO_SCORECARD:
             raise grid.ConfigError(f"sensitivity.metrics.{name}.kind: {spec['kind']!r} is not one of "
                                    f"{', '.join(_TO_SCORECARD)}")
+    seed = config["beds"][sens["bed"]]["seed"]
+    if seed in sens.get("draws", []):
+        raise grid.ConfigError(f"sensitivity.draws: {seed} is beds.{sens['bed']}.seed, the base point's own draw")
     every = points(config)
     for candidate in [c for name, c in every.items() if name != BASE] + [every[BASE]]:
         where = ("sensitivity.parameters (the defaults of the paths the config leaves unset)"
-                 if candidate.name == BASE else f"sensitivity.parameters.{candidate.search}")
+                 if candidate.name == BASE else "sensitivity.draws" if candidate.search == DRAW
+                 else f"sensitivity.parameters.{candidate.search}")
         cands.check_candidate(config, candidate, where, f"sensitivity point {candidate.name} ({where})", validate)
     return config
 
@@ -374,12 +389,50 @@ def jacobian_dataset(stored, settings, paper_values):
     ds["ci_spans_zero"] = (("row", "parameter"), ((lo <= 0) & (hi >= 0) | ~np.isfinite(lo) | ~np.isfinite(hi))
                            .astype(np.int8), {"flag_values": np.array([0, 1], dtype=np.int8),
                                               "flag_meanings": "resolved unresolved"})
-    ds["value"] = (("point", "row"), np.stack([est["value"][p] for p in stored]),
+    draws = [p for p in stored if p.startswith(f"{DRAW}__")]
+    values = {**est["value"], **{p: row_values(balls[p], metric_config, L0_mm) for p in draws}}
+    ds["value"] = (("point", "row"), np.stack([values[p] for p in stored]),
                    {"long_name": "each point's row values (row_units)"})
     ds = ds.assign_coords(point=("point", list(stored)))
+    if draws:
+        _add_draw_spread(ds, np.stack([base] + [values[p] for p in draws]), tol)
     ds.attrs.update(Conventions="CF-1.11", n_resample=int(settings.get("n_resample", 200)),
                     title="Sensitivity of the scorecard rows to the model's parameters (docs/sensitivity.md)")
     return ds
+
+
+def _add_draw_spread(ds, values, tolerance):
+    """The rows' spread over the bed's draws (the base point's and sensitivity.draws'), values (draw, row)."""
+    with np.errstate(all="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)   # a row no draw measures: NaN
+        finite = np.isfinite(values).sum(axis=0)
+        sd = np.where(finite >= 2, np.nanstd(values, axis=0, ddof=1), np.nan)
+    ds["draw_sd"] = ("row", sd, {"long_name": "standard deviation over the bed's draws (row_units)"})
+    ds["draw_sd_over_tolerance"] = ("row", sd / tolerance, {"units": "1",
+                                    "long_name": "draw_sd in units of the scorecard's tolerance"})
+    ds["draw_n"] = ("row", finite.astype(np.int32), {"long_name": "draws that measure the row"})
+    ds.attrs["draws"] = values.shape[0]
+
+
+def _draw_table(ds):
+    """The spread of every row over the bed's draws, in its units and in tolerances ([] without draws)."""
+    if "draw_sd" not in ds:
+        return []
+    draws = [p for p in ds["point"].values if str(p).startswith(f"{DRAW}__")]
+    head = ["base"] + [str(p).split("__", 1)[1] for p in draws]
+    lines = ["## The spread over the bed's draws", "",
+             f"Each row at the default point on {len(head)} draws of the bed (only its seed changed; the same balls), "
+             "and the standard deviation over them, in the row's units and in units of its scorecard tolerance.", "",
+             "| row | " + " | ".join(head) + " | SD | SD / tol |", "|---|" + "---|" * (len(head) + 2)]
+    base = list(ds["point"].values).index(BASE)
+    at = [base] + [list(ds["point"].values).index(p) for p in draws]
+    for i, row in enumerate(ds["row"].values):
+        cells = [f"{ds['value'].values[j, i]:.4g}" if np.isfinite(ds["value"].values[j, i]) else "—" for j in at]
+        sd, ratio = float(ds["draw_sd"][i]), float(ds["draw_sd_over_tolerance"][i])
+        lines.append(f"| {row} ({ds['row_units'].values[i]}) | " + " | ".join(cells)
+                     + f" | {sd:.3g} | {ratio:.2f} |" if np.isfinite(sd) else
+                     f"| {row} ({ds['row_units'].values[i]}) | " + " | ".join(cells) + " | — | — |")
+    return lines + [""]
 
 
 def _fmt(x, unit):
@@ -436,6 +489,7 @@ def summary_markdown(ds, uncovered):
             lines.append(f"| {params[j]} {'up' if way == 1 else 'down'} | {_fmt(c, unit)}{unresolved} | "
                          f"{c / tol_i:+.2g} | {(paper - ours) / c:.2g} | {', '.join(cost) or 'none by ≥ 0.2×tol'} |")
         lines.append("")
+    lines += _draw_table(ds)
     lines += ["## Rows the reduced campaign set cannot cover", ""]
     lines += [f"- `{r}`: {why}" for r, why in uncovered] or ["- none"]
     return "\n".join(lines) + "\n"

@@ -1,8 +1,8 @@
 """Stage calibration_step: one Gauss–Newton step of the calibration, from the centre's map.
 
 inputs: jacobian (the map at the centre), check (the verdict on this iteration's point: the centre and
-the damping); outputs: step (YAML); params: protocol (config `calibration.gauss_newton`),
-parameters (config `sensitivity.parameters`), iteration.
+the damping), draws (optional: the first map, with the spread over the bed's draws); outputs: step (YAML);
+params: protocol (config `calibration.gauss_newton`), parameters (config `sensitivity.parameters`), iteration.
 The YAML holds the loss simulated at the centre, the step in map steps ± its σ (the bounded Gauss–Newton
 step times the verdict's damping), whether the full step has converged, the config values it proposes (and as a nested
 config fragment), and the linearised prediction with its band for every row of the map.
@@ -31,7 +31,11 @@ def run(inputs, outputs, params, log):
     verdict = yaml.safe_load(open(inputs["check"]).read())
     damping = float(verdict["damping"])
     bounds = gauss_newton.step_bounds(protocol["parameters"], specs, names)
-    out = gauss_newton.step(ds, protocol["targets"], names, bounds, damping)
+    draw_sd = None
+    if inputs.get("draws"):
+        first = load_netcdf(inputs["draws"], "sensitivity map", ("draw_sd",))
+        draw_sd = dict(zip((str(r) for r in first["row"].values), first["draw_sd"].values.tolist(), strict=True))
+    out = gauss_newton.step(ds, protocol["targets"], names, bounds, damping, draw_sd)
     values = gauss_newton.parameter_values(specs, names, out["delta"])
     sd = np.sqrt(np.diag(out["covariance"]))
     plus = gauss_newton.parameter_values(specs, names, out["delta"] + sd)
@@ -45,6 +49,7 @@ def run(inputs, outputs, params, log):
         "loss_at_point": out["loss_before"], "loss_predicted": out["loss_predicted"],
         "loss_predicted_full": out["loss_predicted_full"],
         "converged": done,
+        "draw_spread": {r: _num(v) for r, v in (draw_sd or {}).items() if r in protocol["targets"]},
         "step_in_map_steps": {p: {"delta": float(d), "full": float(f), "sigma": float(s),
                                   "bounds": [_num(b) for b in bounds[p]]}
                               for p, d, f, s in zip(names, out["delta"], out["delta_full"], sd, strict=True)},
