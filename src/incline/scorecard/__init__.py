@@ -7,9 +7,10 @@ paper. Each row has a role: "calibration" (a target of the calibration protocol)
 other paper number) or "setup". Values are shown in the paper's units (mm, cm, cm/s, degree).
 
 Modules: tolerances (fixed before any result), rows (a row and the fit lookup), transition (Figs. 1–5),
-energy (Figs. 6–9, Table I), traces (Figs. 10–12), setup (config against the paper), render.
+energy (Figs. 6–9, Table I), traces (Figs. 10–12), setup (config against the paper), standing (the
+first screen: counts by role, failing rows with the sensitivity map's verdict), render.
 """
-from . import energy, render, transition
+from . import energy, render, standing, transition
 from .setup import setup_rows
 from .tolerances import CALIBRATION_TARGETS, PAPER_A_NOTE, TOLERANCES
 from .traces import traces as trace_rows
@@ -23,7 +24,7 @@ def _role(r):
     return "calibration" if r["id"] in CALIBRATION_TARGETS else "validation"
 
 
-def build(fits, traces, paper_values, setup=None):
+def build(fits, traces, paper_values, setup=None, map_reading=None):
     """The scorecard as (markdown, record); record is JSON-serialisable (NaN → null).
 
     fits: {"fig01": fit Dataset, ...} for fig01–fig09 (a missing key makes its rows "not run").
@@ -31,6 +32,7 @@ def build(fits, traces, paper_values, setup=None):
     paper_values: the parsed config/paper_values.yaml.
     setup: the config's beds, engines, and the campaign and traces entries by figure id (see
       incline.scorecard.setup); None makes the setup rows "not run".
+    map_reading: docs/runs/map_reading.yaml parsed (the map's verdict per row), or None (none read).
     """
     fits = {k: v for k, v in (fits or {}).items() if v is not None}
     pv = paper_values
@@ -43,4 +45,5 @@ def build(fits, traces, paper_values, setup=None):
     missing = CALIBRATION_TARGETS - {r["id"] for r in rows}
     if missing:
         raise ValueError(f"scorecard: calibration targets without a row: {sorted(missing)}")
+    standing.annotate(rows, map_reading)
     return render.markdown(rows), render.record(rows, fits, len(traces or []))

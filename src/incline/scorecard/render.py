@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from .standing import standing
 from .tolerances import PAPER_A_NOTE, TOLERANCES
 
 ROLES = {
@@ -67,9 +68,11 @@ def record(rows, fits, n_traces):
 
 def markdown(rows):
     counts = summary(rows)
-    md = ["# Scorecard: Henrique et al., PRE 57, 4743 (1998), against this reproduction", "",
-          "Each row: the paper's value, ours (95% CI in brackets), the tolerance fixed in "
-          "`incline.scorecard.tolerances` before any result was seen, and the verdict.", ""]
+    md = ["# Scorecard: Henrique et al., PRE 57, 4743 (1998), against this reproduction", ""]
+    md += standing(rows, ROLES)
+    md += ["## Every row", "",
+           "Each row: the paper's value, ours (95% CI in brackets), the tolerance fixed in "
+           "`incline.scorecard.tolerances` before any result was seen, and the verdict.", ""]
     md += [f"- **{role}**: {_counts(counts[role], role)}" for role in ROLES]
     md += ["", "**The paper's a.** " + PAPER_A_NOTE, ""]
     for role, title in ROLES.items():

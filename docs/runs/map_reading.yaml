@@ -1,0 +1,76 @@
+# The sensitivity map's reading of each scorecard row that it (or the draws beside it) speaks to: which lever
+# reaches the paper, if any. Written by a person from the map at the calibrated point
+# (docs/runs/sensitivity_summary_adopted.md, `snakemake --cores 2 sensitivity` at 1bac66a; docs/sensitivity.md,
+# "The map at the calibrated point") and the five bed draws beside it (docs/calibration.md, "The bed's
+# realisation"). tests/fit/test_standing.py holds every "parameter" and "model-form" verdict below to the
+# summary's steps (parameter: the best step reaches the paper in at most incline.scorecard.standing's
+# REACHABLE_STEPS steps; model-form: no step does). After a new map, read its summary.md again and edit this.
+#
+# verdict: parameter (a model parameter reaches the paper), model-form (no parameter of the model does),
+#          draw (the row moves with the bed's draw by a large share of its tolerance), not in the map.
+# doc: where to read why (relative to the repository root).
+rows:
+  table1.K.D2:
+    verdict: model-form
+    why: "no parameter reaches it: the radius spread, the strongest lever, is 26 steps away; the small ball's impacts are too glancing (energy ledger)"
+    doc: docs/sensitivity.md
+  table1.K.D3:
+    verdict: model-form
+    why: "no parameter reaches it: the radius spread is 14 steps away, every contact parameter 34 or more"
+    doc: docs/sensitivity.md
+  table1.K.D4.7:
+    verdict: parameter
+    parameter: radius_spread up
+    why: "the radius spread up, 4.9 steps, at +5.5 tolerances per step on α(3.5°)"
+    doc: docs/sensitivity.md
+  energy.travel_before_trapping:
+    verdict: parameter
+    parameter: radius_spread down
+    why: "the radius spread down or μ_r down, 6 steps each, each breaking α(3.5°) and the 10.3 mm ball's 2.75° row"
+    doc: docs/sensitivity.md
+  fig01.peak.theta3.5:
+    verdict: parameter
+    parameter: mu_roll up
+    why: "μ_r up (4.3 steps) or holes up (5.7), each raising θ_T(2 mm) and α(5°) past their tolerances on the way"
+    doc: docs/sensitivity.md
+  fig01.peak.theta5:
+    verdict: parameter
+    parameter: mu_roll up
+    why: "as at 3.5° (the map measures the peak at 3.5° only)"
+    doc: docs/sensitivity.md
+  table1.V_l.D2:
+    verdict: draw
+    why: "its SD over five bed draws is 5.8 tolerances; the map cannot resolve it (only μ_r up, within its CI of 0)"
+    doc: docs/calibration.md
+  table1.V_l.D3:
+    verdict: draw
+    why: "its SD over five bed draws is 1.6 tolerances; no parameter step moves it toward the paper"
+    doc: docs/calibration.md
+  table1.V_l.D4.7:
+    verdict: draw
+    why: "its SD over five bed draws is 0.5 tolerance (it fails on seed 2)"
+    doc: docs/calibration.md
+  fig01.alpha.theta3.5:
+    verdict: draw
+    why: "its SD over five bed draws is 0.8 tolerance (3.66–7.90 cm⁻¹ over eight draws)"
+    doc: docs/calibration.md
+  fig01.alpha.theta5:
+    verdict: draw
+    why: "its SD over five bed draws is 0.7 tolerance (0.28–0.70 cm⁻¹ over eight draws)"
+    doc: docs/calibration.md
+  fig01.exponential_tail.theta3.5:
+    verdict: draw
+    why: "the tail test fails on 3 of 8 bed draws at each angle"
+    doc: docs/calibration.md
+  fig01.exponential_tail.theta5:
+    verdict: draw
+    why: "the tail test fails on 3 of 8 bed draws at each angle"
+    doc: docs/calibration.md
+  fig05.theta_T.Xi0.3:
+    verdict: draw
+    why: "its SD over five bed draws is 0.55 tolerance (3.64–4.25°); it passes on the map's angles"
+    doc: docs/calibration.md
+  fig04.theta_AB.D3:
+    verdict: draw
+    why: "its SD over five bed draws is 0.4 tolerance; it passes on the map's angles (4.1°), whose fit differs from the scorecard's"
+    doc: docs/calibration.md
