@@ -1,5 +1,5 @@
 """The scorecard's first screen: counts by role, the failing rows with the map's verdict, and the map's
-reading (docs/runs/map_reading.yaml) held to the map's own summary."""
+reading (config/map_reading.yaml) held to the map's own summary."""
 from pathlib import Path
 
 import yaml
@@ -9,7 +9,7 @@ from incline.scorecard import standing
 from tests.fit.test_reports import PAPER, table1_fit
 
 ROOT = Path(__file__).resolve().parents[2]
-READING = yaml.safe_load((ROOT / "docs" / "runs" / "map_reading.yaml").read_text())
+READING = yaml.safe_load((ROOT / "config" / "map_reading.yaml").read_text())
 SUMMARY = (ROOT / "docs" / "runs" / "sensitivity_summary_adopted.md").read_text()
 
 

@@ -63,7 +63,7 @@ rule scorecard:
         fits=sorted(set(scored_fits().values())),
         traces=[p for name in config["traces"] for p in trace_paths(name)],
         paper=PAPER_VALUES,
-        map_reading="docs/runs/map_reading.yaml",
+        map_reading="config/map_reading.yaml",
         code=code("stages.scorecard"),
     output:
         md=report("results/scorecard.md", caption="../report/scorecard.rst", category="Scorecard"),

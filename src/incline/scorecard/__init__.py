@@ -32,7 +32,7 @@ def build(fits, traces, paper_values, setup=None, map_reading=None):
     paper_values: the parsed config/paper_values.yaml.
     setup: the config's beds, engines, and the campaign and traces entries by figure id (see
       incline.scorecard.setup); None makes the setup rows "not run".
-    map_reading: docs/runs/map_reading.yaml parsed (the map's verdict per row), or None (none read).
+    map_reading: config/map_reading.yaml parsed (the map's verdict per row), or None (none read).
     """
     fits = {k: v for k, v in (fits or {}).items() if v is not None}
     pv = paper_values

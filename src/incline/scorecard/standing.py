@@ -2,7 +2,7 @@
 sensitivity map's verdict on what could reach the paper.
 
 Public: annotate(rows, reading), standing(rows), map_steps(summary_md), REACHABLE_STEPS, VERDICTS.
-reading is docs/runs/map_reading.yaml parsed: a person's reading of the map (its summary.md) and of the
+reading is config/map_reading.yaml parsed: a person's reading of the map (its summary.md) and of the
 bed draws, one entry per row it speaks to. map_steps reads a map's summary.md (the sensitivity stage's
 output) into the best step per row, which is what a "parameter" or "model-form" reading must agree with.
 """
@@ -77,7 +77,7 @@ def standing(rows, roles):
            "verdict on each: reachable by which parameter, model-form (no parameter of the model reaches it), "
            "the draw (it moves with the bed's draw), or not in the map "
            "([docs/sensitivity.md](../docs/sensitivity.md), [docs/calibration.md](../docs/calibration.md); "
-           "the reading: `docs/runs/map_reading.yaml`).", ""]
+           "the reading: `config/map_reading.yaml`).", ""]
     if failing:
         md += ["| row | role | paper | ours | the map's verdict | read |", "|---|---|---|---|---|---|"]
         for r in failing:

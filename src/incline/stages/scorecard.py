@@ -1,6 +1,6 @@
 """Stage scorecard: every checked claim of the paper, ours beside the paper's, as Markdown and JSON.
 
-inputs: fits, traces, paper (config/paper_values.yaml), map_reading (docs/runs/map_reading.yaml, optional);
+inputs: fits, traces, paper (config/paper_values.yaml), map_reading (config/map_reading.yaml, optional);
 outputs: md, json;
 params: fits (figure id -> the fit file behind it), setup (the config slice the setup rows read).
 """
