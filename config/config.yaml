@@ -147,6 +147,11 @@ traces:
     V_i_cm_s: [20, 30, 40]
     t_max_s: 10
     sample_dt_s: 0.001
+  # The single runs (figure single_runs): the sand bed at Fig. 6's X_i = 4.5 cm (V_i = 15 cm/s at 2 deg), the same
+  # launch speed at 3.5 deg; one ball each, seconds of CPU.
+  sand_D2_theta2: {engine: dem3d, bed: sand, D_mm: 2, theta_deg: 2, V_i_cm_s: [15], t_max_s: 10, sample_dt_s: 0.0005}
+  sand_D10_theta2: {engine: dem3d, bed: sand, D_mm: 10.3, theta_deg: 2, V_i_cm_s: [15], t_max_s: 10, sample_dt_s: 0.0005}
+  sand_D2_theta3p5: {engine: dem3d, bed: sand, D_mm: 2, theta_deg: 3.5, V_i_cm_s: [15], t_max_s: 10, sample_dt_s: 0.0005}
 
 fit:
   L0_mm: auto
@@ -168,6 +173,8 @@ figures:   # options (e.g. bins) override the figure module's defaults
   fig12: {traces: md_runs}
   table1: {campaign: speed_means}
   energy_ledger: {campaign: energy_ledger}   # (beyond the paper) energy lost per cm by channel vs D; needs a ledger campaign
+  # (beyond the paper) single runs on the sand bed, from above and from the side: where small balls are caught
+  single_runs: {traces: sand_D2_theta2, extra_traces: [sand_D10_theta2, sand_D2_theta3p5], bed: sand}
 
 # The calibration: `snakemake --cores 2 calibrate` (a separate target, not part of the default run) scores
 # every candidate below by one protocol and writes results/calibration/ (points.nc, loss.png, best.yaml).

@@ -71,6 +71,7 @@ AXIS_UNITS = {
     "fig07": ("X_i$ (cm)", "(cm)"), "fig08": ("V_i$ (cm/s)", "(cm)"), "fig09": ("(µJ)", "(cm)"),
     "fig10": ("", "Δx (mm)"), "fig11": ("t (s)", "(cm)"), "fig12": ("t (s)", "(cm/s)"),
     "regime_map": ("D (mm)", "θ (degree)"), "energy_ledger": ("D (mm)", "(J/cm)"), "bed": ("(mm)", "(mm)"),
+    "single_runs": ("(mm)", "(mm)"),
 }
 
 
@@ -204,7 +205,7 @@ def test_plot_survives_degenerate_fits(fig_id, everywhere):
         args = (_degrade(args[0], everywhere),)
     elif kind == "fits":
         args = ({name: _degrade(fit, everywhere) for name, fit in args[0].items()},)
-    elif kind == "traces":
+    elif kind in ("traces", "runs"):
         traces = [t.copy(deep=True) for t in args[0]]
         for t in traces[: len(traces) if everywhere else 1]:
             t.attrs["small_bounce_time"] = np.nan
@@ -220,8 +221,8 @@ def test_plot_survives_degenerate_fits(fig_id, everywhere):
 
 
 def test_registry_names_every_output():
-    """FIGURES holds the fifteen ids the workflow builds; each has a plot(), test data and a caption."""
-    assert list(figures.FIGURES) == PAPER_IDS + ["regime_map", "energy_ledger", "bed"]
+    """FIGURES holds the sixteen ids the workflow builds; each has a plot(), test data and a caption."""
+    assert list(figures.FIGURES) == PAPER_IDS + ["regime_map", "energy_ledger", "bed", "single_runs"]
     assert figures.FIGURES["fig02"] == figures.FIGURES["fig03"] == "alpha_vs_theta"
     for fig_id in figures.FIGURES:
         assert callable(figures.plot_function(fig_id))
@@ -270,6 +271,7 @@ PAPER_EDITS = {
     "regime_map": (("transition", "theta_T_deg", 0, "value"), 1.1),
     "energy_ledger": (("table1", "rows", 0, "K_m_s2"), 2.0),
     "bed": (("setup", "surface_fraction", "value"), 0.9),
+    "single_runs": None,   # the synthetic test traces are at 1°, where the paper gives no number (a note says so)
 }
 
 

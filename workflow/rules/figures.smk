@@ -20,7 +20,9 @@ def figure_inputs(fig):
     options = config["figures"][fig]
     stamp = code("stages.figure", f"figures.{FIGURES[fig]}")
     if "traces" in options:
-        return {"traces": trace_paths(options["traces"]), "paper": PAPER_VALUES, "code": stamp}
+        names = [options["traces"]] + list(options.get("extra_traces", []))
+        bed = {"bed": grid.bed_file(config, options["bed"])} if "bed" in options else {}
+        return {"traces": [p for name in names for p in trace_paths(name)], **bed, "paper": PAPER_VALUES, "code": stamp}
     name = options["campaign"]
     return {"cube": f"results/cubes/{name}.nc", "fit": f"results/fits/{name}.nc", "paper": PAPER_VALUES, "code": stamp}
 
@@ -35,7 +37,11 @@ for fig in (f for f in config["figures"] if f not in EXTRA_FIGURES):
         input:
             **figure_inputs(fig),
         output:
-            png=report(f"results/figures/{stem}.png", caption=f"../report/{fig}.rst", category="Paper figures"),
+            png=report(
+                f"results/figures/{stem}.png",
+                caption=f"../report/{fig}.rst",
+                category="Paper figures" if fig.startswith("fig") else "Extra figures",
+            ),
             pdf=f"results/figures/{stem}.pdf",
         log:
             f"logs/figure/{stem}.log",
@@ -46,7 +52,11 @@ for fig in (f for f in config["figures"] if f not in EXTRA_FIGURES):
             runtime=10,
         params:
             fig=fig,
-            options={k: plain(v) for k, v in config["figures"][fig].items() if k not in ("campaign", "traces")},
+            options={
+                k: plain(v)
+                for k, v in config["figures"][fig].items()
+                if k not in ("campaign", "traces", "extra_traces", "bed")
+            },
         script:
             "../scripts/figure.py"
 

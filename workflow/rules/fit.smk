@@ -58,10 +58,16 @@ def scored_fits():
     }
 
 
+def scored_traces():
+    """The trace sets behind Figs. 10-12 (the MD runs the scorecard checks), not every trace set."""
+    names = {config["figures"][fig]["traces"] for fig in ("fig10", "fig11", "fig12") if fig in config["figures"]}
+    return [p for name in sorted(names) for p in trace_paths(name)]
+
+
 rule scorecard:
     input:
         fits=sorted(set(scored_fits().values())),
-        traces=[p for name in config["traces"] for p in trace_paths(name)],
+        traces=scored_traces(),
         paper=PAPER_VALUES,
         map_reading="config/map_reading.yaml",
         code=code("stages.scorecard"),

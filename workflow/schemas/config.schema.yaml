@@ -160,13 +160,16 @@ properties:
   figures:
     type: object
     propertyNames:
-      enum: [fig01, fig02, fig03, fig04, fig05, fig06, fig07, fig08, fig09, fig10, fig11, fig12, table1, energy_ledger]
+      enum: [fig01, fig02, fig03, fig04, fig05, fig06, fig07, fig08, fig09, fig10, fig11, fig12, table1, energy_ledger,
+             single_runs]
     additionalProperties:
       type: object
       additionalProperties: false
       properties:
         campaign: {type: string}
         traces: {type: string}
+        extra_traces: {type: array, items: {type: string}, description: "more trace sets drawn beside traces' (single_runs)"}
+        bed: {type: string, description: "the bed drawn under the traces (single_runs)"}
         bins: {type: integer, minimum: 2}
 
   calibration:

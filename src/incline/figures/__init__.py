@@ -1,4 +1,4 @@
-"""The paper's figures (and three it lacks), one module per figure, each with one plot(...) -> Figure.
+"""The paper's figures (and four it lacks), one module per figure, each with one plot(...) -> Figure.
 
 Public: FIGURES (figure id -> module name), plot_function(fig_id), style(), save(fig, png, pdf),
 read_paper_values(path). A plot function takes the datasets (cube, fit, traces, bed), plain options
@@ -36,6 +36,7 @@ FIGURES = {
     "regime_map": "regime_map",
     "energy_ledger": "energy_ledger",
     "bed": "bed_diagnostics",
+    "single_runs": "top_and_side_views",
 }
 
 

@@ -22,7 +22,8 @@ PAPER_VALUES = Path(__file__).resolve().parents[3] / "config" / "paper_values.ya
 TRACES = ["trace_Vi20", "trace_Vi30", "trace_Vi40"]
 REGIME_CAMPAIGNS = ["alpha", "alpha_bds2d", "median", "two_speeds", "runup", "speeds", "md_energy"]
 
-# figure id -> (kind, campaign or files, options), kind: "campaign", "cube", "traces", "fits" or "bed"
+# figure id -> (kind, campaign or files, options), kind: "campaign", "cube", "traces", "runs" (traces over
+# the test bed), "fits" or "bed"
 CASES = {
     "fig01": ("campaign", "histograms", {}),
     "fig02": ("campaign", "alpha", {}),
@@ -39,6 +40,7 @@ CASES = {
     "regime_map": ("fits", REGIME_CAMPAIGNS, {}),
     "energy_ledger": ("cube", "energy_ledger", {}),
     "bed": ("bed", "sand_patch", {}),
+    "single_runs": ("runs", TRACES, {}),
 }
 
 
@@ -52,8 +54,10 @@ def inputs(fig_id, data_dir, paper=None):
                 xr.load_dataset(data_dir / "fits" / f"{source}.nc"))
     elif kind == "cube":
         args = (xr.load_dataset(data_dir / "cubes" / f"{source}.nc"),)
-    elif kind == "traces":
+    elif kind in ("traces", "runs"):
         args = ([xr.load_dataset(data_dir / "traces" / f"{name}.nc") for name in source],)
+        if kind == "runs":
+            options = dict(options, bed=xr.load_dataset(data_dir / "beds" / "sand_patch.nc"))
     elif kind == "fits":
         args = ({name: xr.load_dataset(data_dir / "fits" / f"{name}.nc") for name in source},)
     else:
