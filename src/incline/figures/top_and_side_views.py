@@ -54,7 +54,7 @@ def _voids(grains, x_range, y_range, gap):
     distance, index = tree.query(np.column_stack([X.ravel(), Y.ravel()]), k=1)
     clear = (distance - gr[index]).reshape(X.shape)
     extent = [v * c.MM for v in (*x_range, *y_range)]
-    return np.where(clear > gap, 1.0, np.nan), extent
+    return np.where((clear > gap) & (X >= 0), 1.0, np.nan), extent   # x < 0 is the launch sheet
 
 
 def _window(trace, D):
@@ -76,7 +76,7 @@ def _path(ax, u, v, speed, norm):
     if len(points) < 2:
         return None
     segments = np.stack([points[:-1], points[1:]], axis=1)
-    lines = LineCollection(segments, cmap="plasma", norm=norm, linewidths=1.6, zorder=3)
+    lines = LineCollection(segments, cmap="plasma", norm=norm, linewidths=2.0, zorder=3)
     lines.set_array(0.5 * (speed[:-1] + speed[1:]))
     ax.add_collection(lines)
     return lines
@@ -102,16 +102,19 @@ def _paper_mark(ax, paper, D, theta, V_i):
     row = c.paper_row(K_rows, D_mm=D * c.MM) if abs(theta - table_theta) < 0.3 else None
     if row and np.isfinite(V_i):
         V_l = float(row["V_l_cm_s"]) / c.CM
-        x_K = (V_i**2 - V_l**2) / (2 * float(row["K_m_s2"])) if V_i > V_l else 0.0
-        return c.paper_vline(ax, x_K * c.MM, f"Table I's K = {row['K_m_s2']:g} m/s² brings {c.VI} to {c.V_L} "
-                             f"by x = {x_K * c.MM:.3g} mm")
+        if V_i <= V_l:
+            return c.paper_note(ax, f"{c.VI} below Table I's {c.V_L} = {V_l * c.CM:g} cm/s:\nviscous from the start",
+                                x=0.02, y=0.03)
+        x_K = (V_i**2 - V_l**2) / (2 * float(row["K_m_s2"]))
+        return c.paper_vline(ax, x_K * c.MM, f"K = {row['K_m_s2']:g} m/s² (Table I) brings\n{c.VI} to "
+                             f"{c.V_L} by x = {x_K * c.MM:.2g} mm")
     if abs(c.paper_number(c.paper_entry(paper, "histograms", "D_mm")) - D * c.MM) <= 0.15:
         alpha_row = c.paper_row(c.paper_entry(paper, "histograms", "alpha_per_cm"), tol={"theta_deg": 0.3},
                                 theta_deg=theta)
         if alpha_row:
             L_star = math.log(2) / (c.paper_number(alpha_row) * c.CM)
-            return c.paper_vline(ax, L_star * c.MM, f"half its balls stop within L* = ln 2/α = "
-                                 f"{L_star * c.MM:.2g} mm (α = {c.paper_number(alpha_row):g} cm⁻¹, Fig. 1)")
+            return c.paper_vline(ax, L_star * c.MM, f"half stop within L* = ln 2/α\n= {L_star * c.MM:.2g} mm "
+                                 f"(α = {c.paper_number(alpha_row):g} cm⁻¹, Fig. 1)")
     return c.paper_note(ax, "no number for this run")
 
 
@@ -128,7 +131,7 @@ def _side_view(ax, trace, grains, speed, norm):
                     for xi, zi, hi in zip(gx[cut], gz[cut], half, strict=True)]
         ax.add_collection(PatchCollection(sections, facecolor="0.75", edgecolor="0.45", linewidth=0.3, zorder=1))
     _path(ax, x * c.MM, z * c.MM, speed, norm)
-    ax.set_ylabel("height of centre z (mm)")
+    ax.set_ylabel("height of centre z (mm)\n(heights stretched)")
     ax.set_xlabel("x from the sheet's edge (mm)")
 
 
@@ -139,7 +142,7 @@ def plot(traces, bed=None, paper=None, hole_gap_mm=0.25):
     paper: the parsed paper_values.yaml."""
     traces = list(traces)
     n = max(len(traces), 1)
-    fig, axes = c.new_figure(2, n, figsize=(4.2 * n, 6.4), gridspec_kw={"height_ratios": [2.2, 1.0]})
+    fig, axes = c.new_figure(2, n, figsize=(4.2 * n, 5.4), gridspec_kw={"height_ratios": [2.0, 1.0]})
     speeds = [np.sqrt(sum(c.values(t[k]) ** 2 for k in ("vx", "vy", "vz"))) * c.CM for t in traces]
     top = max([float(np.nanmax(s)) for s in speeds if np.isfinite(s).any()] or [1.0])
     norm = Normalize(0.0, top)
@@ -162,15 +165,16 @@ def plot(traces, bed=None, paper=None, hole_gap_mm=0.25):
                        zip(grains[0], grains[1], grains[3], strict=True)]
             ax_top.add_collection(PatchCollection(circles, facecolor="0.85", edgecolor="0.55", linewidth=0.2,
                                                   zorder=1))
+            ax_top.axvspan(x_range[0] * c.MM, 0.0, color="#f3e9c6", zorder=0.5, lw=0, label="launch sheet")
         x, y = c.values(trace["x"]), c.values(trace["y"])
         lines = _path(ax_top, x * c.MM, y * c.MM, speeds[k], norm) or lines
         t_hit, x_hit = _events(trace)
         if t_hit.size and x.size > 1:
             y_hit = np.interp(t_hit, c.values(trace["time"]), y)
-            ax_top.plot(x_hit * c.MM, y_hit * c.MM, ls="none", marker=".", ms=3, color="k", zorder=4,
+            ax_top.plot(x_hit * c.MM, y_hit * c.MM, ls="none", marker="o", ms=1.6, color="k", zorder=4,
                         label=f"contacts with grains ({t_hit.size})")
             z_hit = np.interp(t_hit, c.values(trace["time"]), c.values(trace["z"]))
-            ax_side.plot(x_hit * c.MM, z_hit * c.MM, ls="none", marker=".", ms=3, color="k", zorder=4)
+            ax_side.plot(x_hit * c.MM, z_hit * c.MM, ls="none", marker="o", ms=1.6, color="k", zorder=4)
         status = trace.attrs.get("status")
         if x.size and np.isfinite(x[-1]):
             stopped = status is not None and int(status) == TRAPPED_STATUS
@@ -182,7 +186,7 @@ def plot(traces, bed=None, paper=None, hole_gap_mm=0.25):
         if np.isfinite(t_sb) and x.size > 1:
             x_sb = float(np.interp(t_sb, c.values(trace["time"]), x))
             ax_side.axvline(x_sb * c.MM, color="C2", ls="--", lw=0.9, label="hops < R from here")
-            ax_side.legend(loc="upper right", fontsize=6.5)
+            ax_side.legend(loc="lower right", fontsize=6.5).set_in_layout(False)
         _side_view(ax_side, trace, grains, speeds[k], norm)
         _paper_mark(ax_top, paper, D, theta, V_i)
         ax_top.set_xlim(x_range[0] * c.MM, x_range[1] * c.MM)
@@ -193,7 +197,8 @@ def plot(traces, bed=None, paper=None, hole_gap_mm=0.25):
         where = f", L = {float(L) * c.CM:.2g} cm" if L is not None and np.isfinite(float(L)) else ""
         c.finish(ax_top, "x from the sheet's edge (mm)", "y across the slope (mm)",
                  f"({c.PANEL_LETTERS[k]}) D = {D * c.MM:.3g} mm, θ = {theta:g}°, {c.VI} = {V_i * c.CM:.3g} cm/s{where}",
-                 loc="upper right", fontsize=6.5)
+                 loc="upper left", fontsize=6, framealpha=0.85)
+        ax_top.get_legend().set_in_layout(False)   # a long key must not shrink the view it explains
         ax_top.title.set_fontsize(9)
     if lines is not None:
         fig.colorbar(lines, ax=axes[0, :].tolist(), label="speed |v| (cm/s)", shrink=0.8)
