@@ -9,7 +9,7 @@ import numpy as np
 import xarray as xr
 
 from incline import records
-from incline.dem3d import kernel
+from incline.dem3d import kernel, layout
 from incline.dem3d.contact import contact_constants, rolling_constants
 from incline.dem3d.grid import bed_grid
 from incline.dem3d.params import Params
@@ -47,13 +47,13 @@ def setup(bed, D, theta_deg, params, t_max, sample_every, stop_rule, jumps=True)
     dt = params.time_step
     reach = R + grid["rmax"] + skin
     span = int(math.ceil(2.0 * reach / min(grid["cx"], grid["cy"]))) + 2
-    s = kernel.Setup(
+    s = layout.Setup(
         dt=dt, R=R, mass=m, inertia=0.4 * m * R * R,
         gx=params.g * math.sin(th), gy=0.0, gz=-params.g * math.cos(th),
         k=k, eta=eta, kt=kt, etat=etat, mu=float(params.mu), law=0 if params.contact_law == "linear" else 1,
         clip=int(bool(params.clip_normal)),
         mu_roll=float(params.mu_roll), kr0=kr0, cr0=cr0,
-        lever=kernel.LEVER_BALL if params.roll_lever == "ball" else kernel.LEVER_REDUCED,
+        lever=layout.LEVER_BALL if params.roll_lever == "ball" else layout.LEVER_REDUCED,
         top=top, sheet=True,
         plane_length=float(params.plane_length if params.plane_length is not None else bed.attrs["length"]),
         overlap_max=OVERLAP_MAX, skin=skin, rmax=grid["rmax"], zgmax=grid["zgmax"],
@@ -76,7 +76,7 @@ def flight_threshold(bed, R):
     return math.sqrt(float(bed.attrs["length"]) * float(bed.attrs["width"]) / n)
 
 
-LEDGER = {   # the per-ball energy ledger and flight statistics (kernel.run_ball says how the balance closes)
+LEDGER = {   # the per-ball energy ledger and flight statistics (ledger.py says how the balance closes)
     "kinetic_start": ("J", "kinetic energy (translation and spin) at launch"),
     "kinetic_off_sheet": ("J", "kinetic energy when the ball last left the launch sheet"),
     "kinetic_end": ("J", "kinetic energy at the end of the run"),
@@ -118,14 +118,14 @@ def _ledger(res, s, bed):
 
 
 def _error_reason(code, t, value, partner):
-    if code == kernel.ERR_NAN:
+    if code == layout.ERR_NAN:
         return f"non-finite state at t={t:.6g} s"
-    if code == kernel.ERR_OVERLAP:
+    if code == layout.ERR_OVERLAP:
         return f"overlap {value:.3g} R with partner {int(partner)} exceeds {OVERLAP_MAX} R at t={t:.6g} s"
-    if code == kernel.ERR_LIST:
+    if code == layout.ERR_LIST:
         return "neighbour list capacity exceeded"
-    if code == kernel.ERR_CONTACTS:
-        return f"more than {kernel.MAXC} simultaneous contacts at t={t:.6g} s"
+    if code == layout.ERR_CONTACTS:
+        return f"more than {layout.MAXC} simultaneous contacts at t={t:.6g} s"
     return f"error code {code}"
 
 
@@ -177,10 +177,10 @@ def trace(bed, D, theta_deg, pos, vel, omega, params=None, t_max=None, sample_dt
         samples = np.zeros((ns, 10))
         events = np.zeros((ne, 3))
         flights = np.zeros((nf, 3))
-        result = np.zeros(1, dtype=kernel.RESULT)
+        result = np.zeros(1, dtype=layout.RESULT)
         kernel.run_ball(p0, v0, w0, s, grid["x"], grid["y"], grid["z"], grid["r"], grid["id"], grid["start"],
                         samples, events, flights, result, 0,
-                        np.zeros(bed.sizes["grain"], dtype=np.bool_) if params.ledger else None)
+                        np.zeros(max(1, bed.sizes["grain"]), dtype=np.bool_) if params.ledger else None)
         out = result[0]
         if not out["overflow"]:
             break
@@ -252,7 +252,7 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
     ys = rng.uniform(0.0, width, n_balls)
     grid, s = setup(bed, D, theta_deg, params, params.t_max, 0, True, jumps)
     p0, v0, w0 = _launch_arrays(bed, D, theta_deg, V_i, ys, params)
-    res = np.zeros(n_balls, dtype=kernel.RESULT)
+    res = np.zeros(n_balls, dtype=layout.RESULT)
     if chunk is None:
         chunk = max(1, -(-n_balls // 5))
     done = 0

@@ -1,0 +1,164 @@
+"""One time step's mechanics, as numba pieces of scalars (and the contact arrays they fill): the half
+kicks and the drift of velocity Verlet, the contacts at the new position (the listed grains, the flat
+base, the launch sheet), the springs each contact carries over from the last step, the force and
+torques of one contact (contact.py's law with its rolling stiffness), the accelerations, and whether
+the static hold's springs have moved. kernel.run_ball calls them in order; docs/kernel.md lists them.
+
+Integration is velocity Verlet. Positional forces see the new positions; the dashpots see the
+predicted velocity v + a dt, and the tangential springs grow by the half-step slip velocity times dt
+(the midpoint rule, the same displacement velocity Verlet gives the centre).
+"""
+import math
+
+from numba import njit
+
+from incline.dem3d.contact import contact_force, rolling_torque
+from incline.dem3d.layout import MAXC
+
+
+@njit(cache=True, inline="always")
+def kick(vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz, hdt):
+    """Half a step of the accelerations: v + a dt/2, ω + α dt/2."""
+    return (vx + hdt * ax, vy + hdt * ay, vz + hdt * az,
+            wx + hdt * alx, wy + hdt * aly, wz + hdt * alz)
+
+
+@njit(cache=True, inline="always")
+def drift(px, py, pz, hx, hy, hz, dt):
+    """A whole step at the half-step velocity."""
+    return px + dt * hx, py + dt * hy, pz + dt * hz
+
+
+@njit(cache=True, inline="always")
+def accelerations(fx, fy, fz, tx, ty, tz, rtx, rty, rtz, inv_m, inv_i, gx, gy, gz):
+    """The ball's acceleration (contact forces and gravity) and angular acceleration (the contacts'
+    tangential torques plus their rolling torques)."""
+    return (fx * inv_m + gx, fy * inv_m + gy, fz * inv_m + gz,
+            (tx + rtx) * inv_i, (ty + rty) * inv_i, (tz + rtz) * inv_i)
+
+
+@njit(cache=True, inline="always")
+def moved_beyond(px, py, pz, bx, by, bz, rebuild2):
+    """Whether the centre has moved from where the neighbour list was built by more than half its skin."""
+    ddx = px - bx
+    ddy = py - by
+    ddz = pz - bz
+    return ddx * ddx + ddy * ddy + ddz * ddz > rebuild2
+
+
+@njit(cache=True, inline="always")
+def grain_contacts(px, py, pz, R, reduced, nl, lx, ly, lz, lr, lid, cnx, cny, cnz, cdl, cid, clv):
+    """The listed grains the ball overlaps, written into the contact arrays: their count (MAXC + 1 if
+    there are more than MAXC)."""
+    nn = 0
+    for q in range(nl):
+        ex = px - lx[q]
+        ey = py - ly[q]
+        ez = pz - lz[q]
+        lim = R + lr[q]
+        d2 = ex * ex + ey * ey + ez * ez
+        if d2 < lim * lim:
+            if nn >= MAXC:
+                return MAXC + 1
+            d = math.sqrt(d2)
+            if d > 0.0:
+                inv = 1.0 / d
+                cnx[nn] = ex * inv
+                cny[nn] = ey * inv
+                cnz[nn] = ez * inv
+            else:     # centres coincide: no normal, and an overlap the check below reports
+                cnx[nn] = 0.0
+                cny[nn] = 0.0
+                cnz[nn] = 1.0
+            cdl[nn] = lim - d
+            cid[nn] = lid[q]
+            clv[nn] = R * lr[q] / lim if reduced else R
+            nn += 1
+    return nn
+
+
+@njit(cache=True, inline="always")
+def sheet_contact(px, pz, top, R):
+    """The launch sheet: a half-plane at height top for x < 0, its edge a line along y at (0, top).
+    Returns (touching, n_x, n_z, overlap)."""
+    hgt = pz - top
+    if px <= 0.0:
+        return hgt < R, 0.0, 1.0, R - hgt
+    d = math.sqrt(px * px + hgt * hgt)
+    if d < R and d > 0.0:
+        return True, px / d, hgt / d, R - d
+    return False, 0.0, 1.0, 0.0
+
+
+@njit(cache=True, inline="always")
+def put_contact(cnx, cny, cnz, cdl, cid, clv, i, nx_, ny_, nz_, delta, pid, lever):
+    """Contact i of the contact arrays: normal, overlap, partner, rolling lever arm."""
+    cnx[i] = nx_
+    cny[i] = ny_
+    cnz[i] = nz_
+    cdl[i] = delta
+    cid[i] = pid
+    clv[i] = lever
+
+
+@njit(cache=True, inline="always")
+def wall_contacts(px, pz, R, top, sheet, nn):
+    """The flat base and the launch sheet, when the ball touches them and nn contacts leave room:
+    (on the base, on the sheet, the sheet's n_x, n_z and overlap)."""
+    on_base = pz < R and nn < MAXC
+    if on_base:
+        nn += 1
+    on_sheet, snx, snz, sdl = False, 0.0, 1.0, 0.0
+    if sheet and px < R and pz > top and nn < MAXC:
+        on_sheet, snx, snz, sdl = sheet_contact(px, pz, top, R)
+    return on_base, on_sheet, snx, snz, sdl
+
+
+@njit(cache=True, inline="always")
+def carried_slot(tab_id, old, n_old, pid):
+    """The slot of the last step's contact with partner pid, or -1: the contact is new."""
+    for q in range(n_old):
+        if tab_id[old, q] == pid:
+            return q
+    return -1
+
+
+@njit(cache=True, inline="always")
+def one_contact(s, rolling, ncx, ncy, ncz, delta, lever, is_new, ux, uy, uz, uwx, uwy, uwz,
+                hx, hy, hz, hwx, hwy, hwz, xx, xy, xz, mx, my, mz, dts):
+    """The force and torques of one contact: normal spring-dashpot, tangential spring with its Coulomb
+    cap (contact.contact_force), and, with rolling resistance on, the rolling spring with its cap
+    (contact.rolling_torque) at the law's rolling stiffness. Returns force (3), tangential torque (3),
+    tangential spring (3), the normal dashpot's part of F_n, whether the tangential force sits at its
+    cap, rolling torque (3), rolling spring (3), whether it sits at its cap, and its stiffness."""
+    cfx, cfy, cfz, ctx, cty, ctz, xx, xy, xz, fnd, slid = contact_force(
+        ncx, ncy, ncz, delta, is_new, ux, uy, uz, uwx, uwy, uwz, hx, hy, hz,
+        hwx, hwy, hwz, xx, xy, xz, s.R, s.k, s.eta, s.kt, s.etat, s.mu, s.law, s.clip, dts)
+    rmx = rmy = rmz = 0.0
+    at_cap = False
+    krc = 0.0
+    if rolling:
+        fn = cfx * ncx + cfy * ncy + cfz * ncz
+        kf = 1.0 if s.law == 0 else 1.5 * math.sqrt(delta)   # tangent stiffness / k
+        krc = s.kr0 * kf * lever * lever
+        rmx, rmy, rmz, mx, my, mz, at_cap = rolling_torque(
+            ncx, ncy, ncz, fn, uwx, uwy, uwz, hwx, hwy, hwz, mx, my, mz, lever,
+            krc, s.cr0 * math.sqrt(kf) * lever, s.mu_roll, dts)
+    return (cfx, cfy, cfz, ctx, cty, ctz, xx, xy, xz, fnd, slid,
+            rmx, rmy, rmz, mx, my, mz, at_cap, krc)
+
+
+@njit(cache=True, inline="always")
+def mobilised(s, ncx, ncy, ncz, lever, is_new, cfx, cfy, cfz, mx, my, mz):
+    """Whether a contact breaks the static hold: no load, new, or a spring at (within 1e-9 of) its cap
+    (api.setup says why a ball held by springs below their caps is trapped, not rolling)."""
+    near = 1.0 - 1e-9
+    fn = cfx * ncx + cfy * ncy + cfz * ncz
+    mmax = s.mu_roll * lever * fn
+    ftx = cfx - fn * ncx
+    fty = cfy - fn * ncy
+    ftz = cfz - fn * ncz
+    flim = s.mu * fn
+    return (fn <= 0.0 or is_new
+            or mx * mx + my * my + mz * mz >= near * mmax * mmax
+            or ftx * ftx + fty * fty + ftz * ftz >= near * flim * flim)
