@@ -1,8 +1,9 @@
 """Stage figure: one of the paper's figures, from its campaign's cube and fit or from its traces.
 
-inputs: cube and fit, or traces (and a bed, for the single runs' top view); paper (config/paper_values.yaml, the paper layer); outputs: png,
-pdf; params: fig (its id), options (plain keywords of its plot function). The plot module is picked by
-id at run time, so the rule names it as a code root.
+inputs: cube and fit, or traces (and a bed, for the single runs' top view); paper
+(config/paper_values.yaml, the paper layer); outputs: png, pdf; params: fig (its id), options (plain
+keywords of its plot function). The plot module is picked by id at run time, so the rule names it as a
+code root.
 """
 
 from incline import beds, figures
