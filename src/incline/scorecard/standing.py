@@ -59,7 +59,7 @@ def _cell(text):
 
 def _short(x):
     if isinstance(x, float):
-        return f"{x:.3g}"
+        return f"{x:.3g}" if x == x else "NaN"
     return "—" if x is None else str(x)
 
 
