@@ -124,15 +124,19 @@ def draw_point(seed):
 
 def points(config):
     """The map's candidates by name: the base point, each parameter's arms (down, up), then the other
-    draws of the bed (`sensitivity.draws`): the base point with only the bed's seed changed."""
+    draws of the bed (`sensitivity.draws`): the base point with only the bed's seed changed (a listed seed
+    that is the bed's own is the base point)."""
     out = {BASE: cands.Candidate(BASE, BASE, "", base_overrides(config), "sensitivity")}
     for name, arms in parameters(config).items():
         for arm in ARMS:
             if arm in arms:
                 point = f"{name}__{arm}"
                 out[point] = cands.Candidate(point, name, "", arms[arm].values, "sensitivity")
-    seed_path = f"beds.{config['sensitivity']['bed']}.seed"
+    bed = config["sensitivity"]["bed"]
+    seed_path = f"beds.{bed}.seed"
     for seed in config["sensitivity"].get("draws", []):
+        if seed == config["beds"][bed]["seed"]:
+            continue                               # the base point's own draw
         out[draw_point(seed)] = cands.Candidate(draw_point(seed), DRAW, "",
                                                 base_overrides(config) + ((seed_path, int(seed)),), "sensitivity")
     return out
@@ -166,9 +170,6 @@ def check(config, validate=None):
         if spec["kind"] not in _TO_SCORECARD:
             raise grid.ConfigError(f"sensitivity.metrics.{name}.kind: {spec['kind']!r} is not one of "
                                    f"{', '.join(_TO_SCORECARD)}")
-    seed = config["beds"][sens["bed"]]["seed"]
-    if seed in sens.get("draws", []):
-        raise grid.ConfigError(f"sensitivity.draws: {seed} is beds.{sens['bed']}.seed, the base point's own draw")
     every = points(config)
     for candidate in [c for name, c in every.items() if name != BASE] + [every[BASE]]:
         where = ("sensitivity.parameters (the defaults of the paths the config leaves unset)"
