@@ -14,10 +14,10 @@ pytestmark = pytest.mark.slow
 
 
 def test_kill_9_then_unlock_and_rerun_gives_the_same_scorecard(tree, tiny_finished):
-    """Kill a run mid-way (its fit job started), then: the plain rerun refuses the locked folder, --unlock
+    """Kill a run mid-way (a job started), then: the plain rerun refuses the locked folder, --unlock
     frees it, and the rerun rebuilds what was lost, to the finished tree's scorecard byte for byte."""
-    (tree / "results" / "fits" / "sweep.nc").unlink()    # a fit and what follows from it: a few jobs
-    (tree / "results" / "scorecard.md").unlink()
+    for lost in ("scorecard.md", "figures/regime_map.png"):   # two jobs: the run is cheap, and killed mid-way
+        (tree / "results" / lost).unlink()
     run = subprocess.Popen(SNAKEMAKE + ["--cores", "2"], cwd=tree, stdout=subprocess.DEVNULL,
                            stderr=subprocess.DEVNULL, start_new_session=True)
     incomplete = tree / ".snakemake" / "incomplete"
