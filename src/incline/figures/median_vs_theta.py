@@ -1,7 +1,9 @@
 """Fig. 4 (`L*`): the median stopping distance L* vs θ for several D, with the fits L* = A/|θ − θ_T|.
 
 L* is the Kaplan–Meier median of the fit file, with its CI as error bars; the curves are drawn below
-θ_T, where the fit applies, and θ_T is marked on the θ axis for each D.
+θ_T, where the fit applies, and θ_T is marked on the θ axis for each D. Where the fit file has θ_AB (the
+angle at which a fit of L* = A/(θ_AB − θ) diverges, the scorecard's A–B transition), it is marked at the
+top of the axes with its CI, beside the paper's.
 
 Paper layer: its A–B transition angles θ_AB (2.5° for 10.3 mm, 4.4° for 3 mm) for the D it gives them.
 """
@@ -22,6 +24,15 @@ def draw_median_curves(ax, fit, thetas, color, label, marker, row=0, **sel):
         handles += ax.plot(grid, A / np.abs(grid - theta_T) * c.CM, color=color, ls="-", lw=1.0,
                            label=f"A/|θ − {c.THETA_T}|, A = {A * c.CM:.2g} cm·deg")
     handles.append(c.mark_theta_T(ax, fit, color, row=row, **sel)[0])
+    theta_AB = c.scalar(fit, "theta_AB", **sel)
+    if np.isfinite(theta_AB):
+        low, high = c.scalar(fit, "theta_AB_ci_low", **sel), c.scalar(fit, "theta_AB_ci_high", **sel)
+        has_ci = np.isfinite(low) and np.isfinite(high)
+        xerr = [[max(theta_AB - low, 0.0)], [max(high - theta_AB, 0.0)]] if has_ci else None
+        handles.append(ax.errorbar([theta_AB], [0.97 - 0.035 * row], xerr=xerr, marker="^", color=color, ls="none",
+                                   capsize=3, transform=ax.get_xaxis_transform(), clip_on=False,
+                                   label=f"{c.THETA_AB} = {theta_AB:.2f}°" + (f" [{low:.2f}, {high:.2f}]" if has_ci
+                                                                          else "") + f" (L* = A/({c.THETA_AB} − θ))"))
     return handles
 
 
