@@ -27,7 +27,6 @@ from incline.dem3d.layout import (
     ERR_NONE,
     LEVER_REDUCED,
     MAXC,
-    N_CHANNELS,
     SHEET,
     ST_ERROR,
 )
@@ -73,9 +72,9 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     tab_xi = np.zeros((2, MAXC, 8))   # per contact: tangential spring, rolling spring, their energies
     cnx, cny, cnz, cdl, clv = np.empty(MAXC), np.empty(MAXC), np.empty(MAXC), np.empty(MAXC), np.empty(MAXC)
     cid = np.empty(MAXC, dtype=np.int64)
-    matched = np.zeros(MAXC, dtype=np.bool_)    # the ledger: the last step's contacts found again
-    lost = np.zeros(N_CHANNELS)                 # the ledger: energy charged to each channel so far
-    chan = np.zeros((N_CHANNELS, 6))            # the ledger: each channel's force and torque now
+    lost = lg.nothing_lost()     # the ledger: energy charged to each channel so far (ledger.py)
+    chan = lg.no_forces()        # the ledger: each channel's force and torque at this evaluation
+    found = 0                    # the ledger: bit q set if the last step's contact q is found again
 
     px, py, pz = p0[0], p0[1], p0[2]
     vx, vy, vz = v0[0], v0[1], v0[2]
@@ -158,16 +157,17 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
         new = 1 - cur
         fx = fy = fz = tx = ty = tz = rtx = rty = rtz = 0.0
         if touched is not None:
-            stored = lg.open_evaluation(chan, matched, n_old)
+            chan, found, stored = lg.no_forces(), 0, 0.0
         worst = 0.0
         still = nn == n_old    # a contact made or lost is no static hold
         for c in range(nn):
             pid = cid[c]
             q = st.carried_slot(tab_id, old, n_old, pid)
-            xx = xy = xz = mx = my = mz = 0.0
-            if q >= 0:
+            xx = xy = xz = mx = my = mz = e_t = e_r = 0.0
+            if q >= 0:    # its springs (tangential, rolling) and their energies (the ledger's)
                 xx, xy, xz = tab_xi[old, q, 0], tab_xi[old, q, 1], tab_xi[old, q, 2]
                 mx, my, mz = tab_xi[old, q, 3], tab_xi[old, q, 4], tab_xi[old, q, 5]
+                e_t, e_r = tab_xi[old, q, 6], tab_xi[old, q, 7]
             delta = cdl[c]
             if delta > worst:
                 worst = delta
@@ -179,9 +179,12 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             fx, fy, fz, tx, ty, tz = fx + cfx, fy + cfy, fz + cfz, tx + ctx, ty + cty, tz + ctz
             rtx, rty, rtz = rtx + rmx, rty + rmy, rtz + rmz
             if touched is not None:
-                stored, n_touched = lg.charge_contact(chan, lost, tab_xi, old, q, new, c, matched, touched,
-                                                      n_touched, stored, s, rolling, pid, delta, ncx, ncy, ncz,
-                                                      forces)
+                chan, lost, stored_c, e_t, e_r = lg.charge_contact(chan, lost, s, rolling, delta, ncx, ncy, ncz,
+                                                                   forces, e_t, e_r)
+                stored = stored + stored_c + e_r
+                tab_xi[new, c, 6], tab_xi[new, c, 7] = e_t, e_r
+                n_touched = lg.first_touch(touched, n_touched, pid, q >= 0)
+                found |= (1 << q) if q >= 0 else 0
             if hold_need > 0 and still:
                 still = not st.mobilised(s, ncx, ncy, ncz, lever, q < 0, cfx, cfy, cfz, mx, my, mz)
             tab_id[new, c] = pid
@@ -192,8 +195,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
                 row, n_e, overflow, n_coll = ev.contact_begins(n_e, overflow, n_coll, events.shape[0], pid)
                 if row >= 0:
                     ev.put_row(events, row, step * dt, px, pid)
-        if touched is not None:
-            lg.charge_ended(lost, tab_xi, old, n_old, matched)
+        if touched is not None and found != (1 << n_old) - 1:
+            lost = lg.charge_ended(lost, tab_xi, old, n_old, found)
         cur = new
         n_old = nc = nn
         ax, ay, az, alx, aly, alz = st.accelerations(fx, fy, fz, tx, ty, tz, rtx, rty, rtz, inv_m, inv_i,
@@ -203,7 +206,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             if touched is not None:
                 # this evaluation acts over the first half kick only
                 stored_start = stored
-                lg.charge_half(lost, chan, hdt, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz)
+                lost = lg.charge_half(lost, chan, hdt, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz)
             if every > 0 and samples.shape[0] > 0:
                 ev.record(samples, 0, 0.0, px, py, pz, vx, vy, vz, wx, wy, wz)
                 n_s = 1
@@ -212,7 +215,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
 
         vx, vy, vz, wx, wy, wz = st.kick(hx, hy, hz, hwx, hwy, hwz, ax, ay, az, alx, aly, alz, hdt)
         if touched is not None:
-            lg.charge(lost, chan, dt, vx, vy, vz, wx, wy, wz)
+            lost = lg.charge(lost, chan, dt, vx, vy, vz, wx, wy, wz)
             last_half = True
             ke_off, x_off, z_off = lg.off_sheet(was_on_sheet, on_sheet, ke_off, x_off, z_off, s.mass,
                                                 s.inertia, px, pz, vx, vy, vz, wx, wy, wz)
@@ -234,7 +237,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
 
     if touched is not None and last_half:
         # the last evaluation's second half kick only: take it back
-        lg.charge_half(lost, chan, -hdt, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz)
+        lost = lg.charge_half(lost, chan, -hdt, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz)
     ev.write_result(results, b, status, step, rest, err, n_coll, air_steps, contact_steps, free_steps, jumps,
                     jumped, n_rebuild, n_s, n_e, n_f, overflow, nc, px, py, pz, worst, worst_id, R, takeoff_x)
     lg.write_ledger(results, b, s, p0, v0, w0, px, py, pz, vx, vy, vz, wx, wy, wz, lost, stored_start, stored,

@@ -15,40 +15,42 @@ import math
 
 from numba import njit
 
-from incline.dem3d.layout import (
-    N_CHANNELS,
-    NORMAL_DASHPOT,
-    ROLLING_DASHPOT,
-    ROLLING_FRICTION,
-    SLIDING,
-    TANGENTIAL_DASHPOT,
-)
+from incline.dem3d.layout import NORMAL_DASHPOT, ROLLING_DASHPOT, ROLLING_FRICTION, SLIDING, TANGENTIAL_DASHPOT
+
+# chan, each channel's force and torque at the current evaluation, is a tuple of the components a
+# channel can have (a tuple lives in registers; an array would cost a store and a load per add):
+# the normal dashpot's force (0-2), the tangential dashpot's force and torque (3-8), the sliding
+# force and torque (9-14), the rolling friction's torque (15-17), the rolling dashpot's (18-20).
+# lost: the energy each channel has taken (J), a 5-tuple in the order of layout's channel numbers.
 
 
 @njit(cache=True, inline="always")
-def add(chan, c, fx, fy, fz, tx, ty, tz):
-    chan[c, 0] += fx
-    chan[c, 1] += fy
-    chan[c, 2] += fz
-    chan[c, 3] += tx
-    chan[c, 4] += ty
-    chan[c, 5] += tz
+def no_forces():
+    return (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+
+
+@njit(cache=True, inline="always")
+def nothing_lost():
+    return (0.0, 0.0, 0.0, 0.0, 0.0)
 
 
 @njit(cache=True, inline="always")
 def charge(lost, chan, scale, vx, vy, vz, wx, wy, wz):
     """Charge each channel scale times its power F·v + T·ω (its energy lost is minus its work)."""
-    for c in range(N_CHANNELS):
-        lost[c] -= scale * (chan[c, 0] * vx + chan[c, 1] * vy + chan[c, 2] * vz
-                            + chan[c, 3] * wx + chan[c, 4] * wy + chan[c, 5] * wz)
+    (n0, n1, n2, d0, d1, d2, d3, d4, d5, s0, s1, s2, s3, s4, s5, f3, f4, f5, r3, r4, r5) = chan
+    return (lost[0] - scale * (n0 * vx + n1 * vy + n2 * vz),
+            lost[1] - scale * (d0 * vx + d1 * vy + d2 * vz + d3 * wx + d4 * wy + d5 * wz),
+            lost[2] - scale * (s0 * vx + s1 * vy + s2 * vz + s3 * wx + s4 * wy + s5 * wz),
+            lost[3] - scale * (f3 * wx + f4 * wy + f5 * wz),
+            lost[4] - scale * (r3 * wx + r4 * wy + r5 * wz))
 
 
 @njit(cache=True, inline="always")
 def charge_half(lost, chan, scale, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz):
     """The run's first evaluation acts over its second half kick only, the last one over its first:
     charge scale (±dt/2) times the power at v + a dt/4, the mean velocity of that half kick."""
-    charge(lost, chan, scale, vx + 0.5 * hdt * ax, vy + 0.5 * hdt * ay, vz + 0.5 * hdt * az,
-           wx + 0.5 * hdt * alx, wy + 0.5 * hdt * aly, wz + 0.5 * hdt * alz)
+    return charge(lost, chan, scale, vx + 0.5 * hdt * ax, vy + 0.5 * hdt * ay, vz + 0.5 * hdt * az,
+                  wx + 0.5 * hdt * alx, wy + 0.5 * hdt * aly, wz + 0.5 * hdt * alz)
 
 
 @njit(cache=True, inline="always")
@@ -65,95 +67,68 @@ def kinetic(mass, inertia, vx, vy, vz, wx, wy, wz):
 
 
 @njit(cache=True, inline="always")
-def open_evaluation(chan, matched, n_old):
-    """A force evaluation begins: no channel has a force yet, no contact of the last step is found
-    again yet. Returns the springs' stored energy so far (0)."""
-    for c in range(N_CHANNELS):
-        for j in range(6):
-            chan[c, j] = 0.0
-    for q in range(n_old):
-        matched[q] = False
-    return 0.0
-
-
-# The pieces below read and write their arrays on every path, and branch on scalars only: numba
-# increfs an inlined piece's array arguments on entry and decrefs them after their last use, and an
-# array whose last use sits in one branch leaves a pair LLVM's refcount pruning cannot remove: two
-# atomic operations per array per contact (measured: the ledger's step 2-3x slower).
-
-@njit(cache=True, inline="always")
-def charge_contact(chan, lost, tab_xi, old, q, new, c, matched, touched, n_touched, stored, s, rolling,
-                   pid, delta, ncx, ncy, ncz, forces):
-    """One contact's channels: its normal dashpot, its tangential force (the dashpot's part below the
-    cap, the whole at it: sliding, with the stored energy the cap took), its rolling torque (likewise:
-    dashpot or rolling friction); its springs' energy stored, and the grains touched. Slot q of the
-    last step (-1 if new) holds the springs' energies then; slot c of this one gets them now.
-    forces: what step.one_contact returned. Returns (stored energy so far, grains touched)."""
+def charge_contact(chan, lost, s, rolling, delta, ncx, ncy, ncz, forces, e_t_old, e_r_old):
+    """One contact's channels: its normal dashpot; its tangential force (the dashpot's part below the
+    cap, the whole at it: sliding, which takes the stored energy the cap took too); its rolling torque
+    (likewise: the rolling dashpot, or rolling friction at the cap). forces: what step.one_contact
+    returned; e_t_old, e_r_old: the springs' energies at the last step (0 for a new contact).
+    Returns (chan, lost, the springs' stored energy: normal, tangential and rolling; e_t, e_r)."""
     cfx, cfy, cfz, ctx, cty, ctz, xx, xy, xz, fnd, slid, rmx, rmy, rmz, mx, my, mz, at_cap, krc = forces
-    carried = q >= 0
-    k = max(q, 0)
-    e_t_old = tab_xi[old, k, 6]
-    e_r_old = tab_xi[old, k, 7]
-    matched[k] = matched[k] or carried
-    if not carried:
-        e_t_old = 0.0
-        e_r_old = 0.0
+    (n0, n1, n2, d0, d1, d2, d3, d4, d5, s0, s1, s2, s3, s4, s5, f3, f4, f5, r3, r4, r5) = chan
+    l0, l1, l2, l3, l4 = lost
     fn = cfx * ncx + cfy * ncy + cfz * ncz
-    add(chan, NORMAL_DASHPOT, fnd * ncx, fnd * ncy, fnd * ncz, 0.0, 0.0, 0.0)
+    n0, n1, n2 = n0 + fnd * ncx, n1 + fnd * ncy, n2 + fnd * ncz
     ktc = s.kt if s.law == 0 else s.kt * math.sqrt(delta)    # the law's k_t (∝ √δ for hertz)
     e_t = 0.5 * ktc * (xx * xx + xy * xy + xz * xz)
     if slid:     # at the cap the whole tangential force slides, and the energy the cap took is lost
-        tch = SLIDING
-        dfx, dfy, dfz = cfx - fn * ncx, cfy - fn * ncy, cfz - fn * ncz
-        dtx, dty, dtz = ctx, cty, ctz
-        slide = e_t_old - e_t
+        s0, s1, s2 = s0 + (cfx - fn * ncx), s1 + (cfy - fn * ncy), s2 + (cfz - fn * ncz)
+        s3, s4, s5 = s3 + ctx, s4 + cty, s5 + ctz
+        l2 += e_t_old - e_t
     else:        # below it, the dashpot's part of F_t = -k_t ξ - η_t v_t
-        tch = TANGENTIAL_DASHPOT
         dfx = cfx - fn * ncx + ktc * xx
         dfy = cfy - fn * ncy + ktc * xy
         dfz = cfz - fn * ncz + ktc * xz
         R = s.R
-        dtx, dty, dtz = -R * (ncy * dfz - ncz * dfy), -R * (ncz * dfx - ncx * dfz), -R * (ncx * dfy - ncy * dfx)
-        slide = 0.0
-    add(chan, tch, dfx, dfy, dfz, dtx, dty, dtz)
-    lost[SLIDING] += slide
-    tab_xi[new, c, 6] = e_t
-    stored += normal_energy(s.k, delta, s.law) + e_t
-    g = max(pid, 0)     # touched has room for grain 0 even on a bed without grains
-    seen = touched[g]
-    fresh = not (carried or pid < 0 or seen)
-    touched[g] = seen or fresh
-    if fresh:
-        n_touched += 1
-    # the rolling spring: with rolling resistance off every term is 0 and adds nothing
+        d0, d1, d2 = d0 + dfx, d1 + dfy, d2 + dfz
+        d3 += -R * (ncy * dfz - ncz * dfy)
+        d4 += -R * (ncz * dfx - ncx * dfz)
+        d5 += -R * (ncx * dfy - ncy * dfx)
+    stored = normal_energy(s.k, delta, s.law) + e_t
     e_r = 0.0
-    rch = ROLLING_DASHPOT
-    dtx = dty = dtz = roll = 0.0
     if rolling:
         e_r = 0.5 * (mx * mx + my * my + mz * mz) / krc if krc > 0.0 else 0.0
         if at_cap:
-            rch = ROLLING_FRICTION
-            dtx, dty, dtz = rmx, rmy, rmz
-            roll = e_r_old - e_r
+            f3, f4, f5 = f3 + rmx, f4 + rmy, f5 + rmz
+            l3 += e_r_old - e_r
         else:
-            dtx, dty, dtz = rmx - mx, rmy - my, rmz - mz
-    add(chan, rch, 0.0, 0.0, 0.0, dtx, dty, dtz)
-    lost[ROLLING_FRICTION] += roll
-    tab_xi[new, c, 7] = e_r
-    stored += e_r
-    return stored, n_touched
+            r3, r4, r5 = r3 + (rmx - mx), r4 + (rmy - my), r5 + (rmz - mz)
+    return ((n0, n1, n2, d0, d1, d2, d3, d4, d5, s0, s1, s2, s3, s4, s5, f3, f4, f5, r3, r4, r5),
+            (l0, l1, l2, l3, l4), stored, e_t, e_r)
 
 
 @njit(cache=True, inline="always")
-def charge_ended(lost, tab_xi, old, n_old, matched):
-    """A contact of the last step not found again takes its springs' stored energy with it."""
+def charge_ended(lost, tab_xi, old, n_old, found):
+    """A contact of the last step not found again (bit q of found clear) takes its springs' stored
+    energy (slots 6, 7 of its row) with it: to sliding and to rolling friction."""
+    l0, l1, l2, l3, l4 = lost
     for q in range(n_old):
-        ended = not matched[q]
-        e_t = tab_xi[old, q, 6]
+        e_t = tab_xi[old, q, 6]    # read on every path: see kernel.run_ball on arrays in pieces
         e_r = tab_xi[old, q, 7]
-        if ended:
-            lost[SLIDING] += e_t
-            lost[ROLLING_FRICTION] += e_r
+        if not (found >> q) & 1:
+            l2 += e_t
+            l3 += e_r
+    return (l0, l1, l2, l3, l4)
+
+
+@njit(cache=True, inline="always")
+def first_touch(touched, n_touched, pid, carried):
+    """Count a grain the first time the ball touches it (touched has a slot for grain 0 even on a bed
+    without grains; the base and the sheet are not grains)."""
+    g = max(pid, 0)
+    seen = touched[g]
+    fresh = not (carried or pid < 0 or seen)
+    touched[g] = seen or fresh
+    return n_touched + 1 if fresh else n_touched
 
 
 @njit(cache=True, inline="always")

@@ -116,11 +116,14 @@ def wall_contacts(px, pz, R, top, sheet, nn):
 
 @njit(cache=True, inline="always")
 def carried_slot(tab_id, old, n_old, pid):
-    """The slot of the last step's contact with partner pid, or -1: the contact is new."""
-    for q in range(n_old):
-        if tab_id[old, q] == pid:
-            return q
-    return -1
+    """The slot of the last step's contact with partner pid, or -1: the contact is new. (One exit, and
+    the table read on every path: see kernel.run_ball on arrays in pieces.)"""
+    q = -1
+    for k in range(n_old):
+        hit = tab_id[old, k] == pid
+        if hit and q < 0:
+            q = k
+    return q
 
 
 @njit(cache=True, inline="always")
