@@ -239,7 +239,8 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
 
     seed: int or numpy.random.SeedSequence. Balls are independent (numba prange over balls), so the
     result is bit-identical whatever the chunk size or thread count. progress(n_done, n_total) is
-    called after each chunk. With diagnostics, step counts per ball are added (n_contact_steps, ...).
+    called after each chunk. With diagnostics, step counts per ball are added (n_contact_steps, ...; and
+    n_contact_evaluations, n_listed_evaluations: contacts and listed grains summed over the evaluations).
     """
     params = params or Params()
     n_balls = int(n_balls)
@@ -288,6 +289,7 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
     if diagnostics:
         for name, field in (("n_contact_steps", "contact_steps"), ("n_free_steps", "free_steps"),
                             ("n_jumps", "jumps"), ("n_jumped_steps", "jumped_steps"),
-                            ("n_list_builds", "list_builds"), ("n_steps", "steps")):
+                            ("n_list_builds", "list_builds"), ("n_steps", "steps"),
+                            ("n_contact_evaluations", "contacts"), ("n_listed_evaluations", "listed")):
             ds[name] = ("ball", res[field].copy(), {"units": "1"})
     return ds

@@ -119,7 +119,8 @@ def after_jump(stop_rule, px, pz, vx, lplane, step, nmax):
 
 @njit(cache=True)
 def write_result(results, b, status, step, rest, err, n_coll, air_steps, contact_steps, free_steps, jumps,
-                 jumped, n_rebuild, n_s, n_e, n_f, overflow, nc, px, py, pz, worst, worst_id, R, takeoff_x):
+                 jumped, n_rebuild, n_s, n_e, n_f, overflow, nc, n_contacts, n_listed, px, py, pz, worst, worst_id,
+                 R, takeoff_x):
     """The ball's record at its end (RESULT), less the ledger's fields."""
     out = results[b]
     out.status = status
@@ -138,6 +139,8 @@ def write_result(results, b, status, step, rest, err, n_coll, air_steps, contact
     out.n_flights = n_f
     out.overflow = overflow
     out.contacts_at_end = nc
+    out.contacts = n_contacts
+    out.listed = n_listed
     out.x = px
     out.y = py
     out.z = pz

@@ -88,7 +88,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     nl = max(nl, 0)
     n_rebuild = 1
     cur = n_old = nc = n_coll = step = rest = held = 0
-    air_steps = contact_steps = free_steps = jumps = jumped = 0
+    air_steps = contact_steps = free_steps = jumps = jumped = n_contacts = n_listed = 0
     n_s = n_e = n_f = overflow = next_sample = worst_id = n_long = n_touched = 0
     takeoff_t, takeoff_x, worst, long_length = 0.0, px, 0.0, 0.0
     dts = 0.0    # the springs do not grow in the evaluation at t = 0
@@ -153,6 +153,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             break
         # the forces of every contact; springs carried over from the contacts of the last step
         had = nc
+        n_contacts += nn
+        n_listed += nl
         old = cur
         new = 1 - cur
         fx = fy = fz = tx = ty = tz = rtx = rty = rtz = 0.0
@@ -239,7 +241,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
         # the last evaluation's second half kick only: take it back
         lost = lg.charge_half(lost, chan, -hdt, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz)
     ev.write_result(results, b, status, step, rest, err, n_coll, air_steps, contact_steps, free_steps, jumps,
-                    jumped, n_rebuild, n_s, n_e, n_f, overflow, nc, px, py, pz, worst, worst_id, R, takeoff_x)
+                    jumped, n_rebuild, n_s, n_e, n_f, overflow, nc, n_contacts, n_listed, px, py, pz, worst, worst_id,
+                    R, takeoff_x)
     lg.write_ledger(results, b, s, p0, v0, w0, px, py, pz, vx, vy, vz, wx, wy, wz, lost, stored_start, stored,
                     ke_off, x_off, z_off, n_long, long_length, n_touched)
 
