@@ -35,8 +35,8 @@ class Params:
     roll_spring: str = "ai2011"  # rolling stiffness k_r: "ai2011" (2.25 μ_r² lever² k_n, with the dashpot above)
                                  # or "epsd2" (LIGGGHTS: k_t lever², no dashpot); see contact.rolling_constants
     roll_stiffness: float = 1.0  # a factor on the convention's k_r (as LIGGGHTS epsd3's coefficient)
-    ledger: bool = False         # integrate the per-ball energy ledger and flight statistics (kernel.run_ball);
-                                 # off by default: +40–130% per contact step (benchmarks/dem3d_speed.py)
+    ledger: bool = False         # integrate the per-ball energy ledger and flight statistics (dem3d/ledger.py);
+                                 # off by default: +25–45% per contact step (benchmarks/README.md, issue 25)
 
     def __post_init__(self):
         def need(ok, field, what):
