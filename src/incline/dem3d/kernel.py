@@ -43,9 +43,11 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     (the ledger, and the grains it has touched); numba compiles the two cases apart, pruning the
     ledger's pieces from the hot path when it is off (`touched is not None` on an argument is decided
     at compile time).
-    The state lives in scalars, and the pieces that take arrays are inlined (numba's inline="always"):
-    a call that passes arrays costs reference counting on every step (measured: 39 → 69 ns for one
-    contact), except the neighbour list's and a jump's, called once per many steps.
+    The state lives in scalars and the pieces are inlined (numba's inline="always"). A piece that takes
+    an array touches it on every path, with any branch around the call: else numba's refcounts of its
+    arguments stay in the loop, two atomic operations per array per call (measured: the one-contact
+    step at 140 instead of 45 ns; docs/kernel.md, benchmarks/dem3d_refcounts.py). The neighbour list
+    and a jump's helpers are not inlined: they run once per many steps.
     """
     dt = s.dt
     hdt = 0.5 * dt
