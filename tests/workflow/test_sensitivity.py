@@ -68,7 +68,8 @@ def test_tiny_sensitivity_end_to_end(tmp_path):
                  "passes_at_default", "central_over_tolerance", "ci_spans_zero"):
         assert name in jac, name
     assert jac.attrs["Conventions"].startswith("CF") and jac.attrs["git_commit"]
-    assert "draw__seed3" in jac["point"].values and jac.attrs["draws"] == 2 and "draw_sd_over_tolerance" in jac
+    assert "draw__seed3" in jac["point"].values and jac.attrs["draws"] == 2
+    assert {"draw_sd", "draw_sd_over_tolerance", "sampling_sd", "bed_sd"} <= set(jac.data_vars)
     assert (out / "heatmap.png").stat().st_size > 10_000
     text = (out / "summary.md").read_text()
     assert "## The spread over the bed's draws" in text

@@ -396,21 +396,33 @@ def jacobian_dataset(stored, settings, paper_values):
                    {"long_name": "each point's row values (row_units)"})
     ds = ds.assign_coords(point=("point", list(stored)))
     if draws:
-        _add_draw_spread(ds, np.stack([base] + [values[p] for p in draws]), tol)
+        rng = np.random.default_rng(settings["seed"])
+        resampled = np.stack([row_values(balls[BASE], metric_config, L0_mm,
+                                         {c: rng.integers(0, n, n) for c, n in sizes.items()})
+                              for _ in range(int(settings.get("n_resample", 200)))])
+        _add_draw_spread(ds, np.stack([base] + [values[p] for p in draws]), resampled, tol)
     ds.attrs.update(Conventions="CF-1.11", n_resample=int(settings.get("n_resample", 200)),
                     title="Sensitivity of the scorecard rows to the model's parameters (docs/sensitivity.md)")
     return ds
 
 
-def _add_draw_spread(ds, values, tolerance):
-    """The rows' spread over the bed's draws (the base point's and sensitivity.draws'), values (draw, row)."""
+def _add_draw_spread(ds, values, resampled, tolerance):
+    """The rows' spread over the bed's draws (the base point's and sensitivity.draws'), values (draw, row),
+    beside what sampling the balls alone gives: the SD of the base point's rows over ball resamples,
+    resampled (replicate, row). The draws share the balls' seeds but not their fates (another surface), so
+    their spread holds the balls' sampling error too; what exceeds it, sqrt(sd² − se²), is the bed's."""
     with np.errstate(all="ignore"), warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)   # a row no draw measures: NaN
         finite = np.isfinite(values).sum(axis=0)
         sd = np.where(finite >= 2, np.nanstd(values, axis=0, ddof=1), np.nan)
+        usable = np.isfinite(resampled).sum(axis=0) >= max(10, resampled.shape[0] // 2)
+        se = np.where(usable, np.nanstd(resampled, axis=0, ddof=1), np.nan)
+    excess = np.sqrt(np.clip(sd**2 - se**2, 0.0, None))
     ds["draw_sd"] = ("row", sd, {"long_name": "standard deviation over the bed's draws (row_units)"})
     ds["draw_sd_over_tolerance"] = ("row", sd / tolerance, {"units": "1",
                                     "long_name": "draw_sd in units of the scorecard's tolerance"})
+    ds["sampling_sd"] = ("row", se, {"long_name": "SD of the base point's row over ball resamples (row_units)"})
+    ds["bed_sd"] = ("row", excess, {"long_name": "sqrt(draw_sd^2 - sampling_sd^2): the bed's share (row_units)"})
     ds["draw_n"] = ("row", finite.astype(np.int32), {"long_name": "draws that measure the row"})
     ds.attrs["draws"] = values.shape[0]
 
@@ -423,16 +435,20 @@ def _draw_table(ds):
     head = ["base"] + [str(p).split("__", 1)[1] for p in draws]
     lines = ["## The spread over the bed's draws", "",
              f"Each row at the default point on {len(head)} draws of the bed (only its seed changed; the same balls), "
-             "and the standard deviation over them, in the row's units and in units of its scorecard tolerance.", "",
-             "| row | " + " | ".join(head) + " | SD | SD / tol |", "|---|" + "---|" * (len(head) + 2)]
+             "the standard deviation over them (SD, and in units of the row's scorecard tolerance), what sampling "
+             "the balls alone gives (SE: the base point's SD over ball resamples) and the bed's share "
+             "sqrt(SD² − SE²), in tolerances.", "",
+             "| row | " + " | ".join(head) + " | SD | SD / tol | SE | bed / tol |",
+             "|---|" + "---|" * (len(head) + 4)]
     base = list(ds["point"].values).index(BASE)
     at = [base] + [list(ds["point"].values).index(p) for p in draws]
     for i, row in enumerate(ds["row"].values):
         cells = [f"{ds['value'].values[j, i]:.4g}" if np.isfinite(ds["value"].values[j, i]) else "—" for j in at]
-        sd, ratio = float(ds["draw_sd"][i]), float(ds["draw_sd_over_tolerance"][i])
-        lines.append(f"| {row} ({ds['row_units'].values[i]}) | " + " | ".join(cells)
-                     + f" | {sd:.3g} | {ratio:.2f} |" if np.isfinite(sd) else
-                     f"| {row} ({ds['row_units'].values[i]}) | " + " | ".join(cells) + " | — | — |")
+        tol = float(ds["tolerance"][i])
+        spread = [float(ds[k][i]) for k in ("draw_sd", "draw_sd_over_tolerance", "sampling_sd")]
+        spread.append(float(ds["bed_sd"][i]) / tol)
+        text = [f"{v:.3g}" if np.isfinite(v) else "—" for v in spread]
+        lines.append(f"| {row} ({ds['row_units'].values[i]}) | " + " | ".join(cells) + " | " + " | ".join(text) + " |")
     return lines + [""]
 
 
