@@ -49,10 +49,12 @@ def worker(bed_path, balls):
     out = dict(cpu_s=t, ball_s=float(ds.stop_time.sum()), steps=int(ds.n_steps.sum()),
                contact_steps=int(ds.n_contact_steps.sum()), status=ds.status.values.tolist(),
                stop_distance=ds.stop_distance.values.tolist(), stop_time=ds.stop_time.values.tolist())
-    if "n_contact_evaluations" in ds:     # since issue 25: contacts and listed grains per force evaluation
-        evaluations = out["steps"] - int(ds.n_jumped_steps.sum())
-        out["contacts_per_step"] = int(ds.n_contact_evaluations.sum()) / evaluations
-        out["listed_per_step"] = int(ds.n_listed_evaluations.sum()) / evaluations
+    if "--floor" in sys.argv:     # since issue 25, counted with the ledger on: untimed, same trajectories
+        from dataclasses import replace
+        dl = dem3d.run_batch(bed, D, THETA, V_i, balls, 1, replace(params, ledger=True), diagnostics=True)
+        evaluations = out["steps"] - int(dl.n_jumped_steps.sum())
+        out["contacts_per_step"] = int(dl.n_contact_evaluations.sum()) / evaluations
+        out["listed_per_step"] = int(dl.n_listed_evaluations.sum()) / evaluations
     if "--floor" in sys.argv:
         sys.path.insert(0, str(HERE.parent))
         import dem3d_speed

@@ -239,8 +239,10 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
 
     seed: int or numpy.random.SeedSequence. Balls are independent (numba prange over balls), so the
     result is bit-identical whatever the chunk size or thread count. progress(n_done, n_total) is
-    called after each chunk. With diagnostics, step counts per ball are added (n_contact_steps, ...; and
-    n_contact_evaluations, n_listed_evaluations: contacts and listed grains summed over the evaluations).
+    called after each chunk. With diagnostics, step counts per ball are added (n_contact_steps, ...; and,
+    with the ledger on, n_contact_evaluations and n_listed_evaluations: contacts and listed grains summed
+    over the force evaluations; two counters in the step without the ledger cost more than they tell:
+    benchmarks/README.md, issue 25).
     """
     params = params or Params()
     n_balls = int(n_balls)

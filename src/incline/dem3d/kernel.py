@@ -155,13 +155,12 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
             break
         # the forces of every contact; springs carried over from the contacts of the last step
         had = nc
-        n_contacts += nn
-        n_listed += nl
         old = cur
         new = 1 - cur
         fx = fy = fz = tx = ty = tz = rtx = rty = rtz = 0.0
         if touched is not None:
             chan, found, stored = lg.no_forces(), 0, 0.0
+            n_contacts, n_listed = n_contacts + nn, n_listed + nl   # counted with the ledger only: see api
         worst = 0.0
         still = nn == n_old    # a contact made or lost is no static hold
         for c in range(nn):

@@ -21,7 +21,7 @@ RESULT = np.dtype([
     ("n_collisions", np.int64), ("air_steps", np.int64), ("contact_steps", np.int64),
     ("free_steps", np.int64), ("jumps", np.int64), ("jumped_steps", np.int64), ("list_builds", np.int64),
     ("n_samples", np.int64), ("n_events", np.int64), ("n_flights", np.int64), ("overflow", np.int64),
-    ("contacts_at_end", np.int64), ("contacts", np.int64), ("listed", np.int64),   # summed over force evaluations
+    ("contacts_at_end", np.int64), ("contacts", np.int64), ("listed", np.int64),   # over evaluations, ledger on
     ("x", np.float64), ("y", np.float64), ("z", np.float64), ("error_value", np.float64),
     ("error_partner", np.float64), ("takeoff_x", np.float64),
     # the energy ledger (J) and flight statistics; ledger.py says how they close
