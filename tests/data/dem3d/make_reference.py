@@ -6,8 +6,11 @@ that mu_roll = 0 and every later change to the kernel leave today's physics exac
 The sand_3mm_hertz case was rewritten once since, by `python tests/data/dem3d/make_reference.py` on the
 commit that integrates the Hertz constants with IEEE-exact arithmetic instead of solve_ivp (the dashpot
 coefficient moved by ~1e-7 of itself, which this chaotic run turns into micrometres); the other cases'
-arrays were left exactly as 6b10fd5 wrote them. tests/physics/test_portable_bytes.py requires the same
-arrays with the CPU's dispatch narrowed.
+arrays were left exactly as 6b10fd5 wrote them. On 2026-12-21 every case was rewritten once more, when the
+bed generator moved to per-grain streams (issue 24: new beds, so new trajectories): first the engine of that
+day was shown to reproduce every array of the file then committed, bit for bit, on beds drawn by the
+previous generator; then `python tests/data/dem3d/make_reference.py` wrote the file on the new beds.
+tests/physics/test_portable_bytes.py requires the same arrays with the CPU's dispatch narrowed.
 """
 from pathlib import Path
 
