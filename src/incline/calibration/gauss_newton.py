@@ -82,7 +82,8 @@ def step(ds, targets, parameters, bounds, damping=1.0, draw_sd=None):
         [float(draw_sd.get(r, math.nan)) for r in all_rows])
     spread = np.where(np.isfinite(spread), spread, 0.0)
     at = [all_rows.index(r) for r in rows]
-    target_spread = np.where(log, spread[at] / np.abs(f0), spread[at]) / scale   # in σ units (log rows: ln f)
+    # in σ units; a log row's spread is that of ln f, spread / f0 (its f0 is a measured K > 0)
+    target_spread = spread[at] / np.where(log, np.abs(f0), 1.0) / scale
     response = covariance_targets @ A.T
     covariance = covariance_targets + response @ np.diag(target_spread**2) @ response.T
     g0, G = jacobian(ds, all_rows, parameters)
