@@ -7,7 +7,9 @@
 # REACHABLE_STEPS steps; model-form: no step does). After a new map, read its summary.md again and edit this.
 #
 # verdict: parameter (a model parameter reaches the paper), model-form (no parameter of the model does),
-#          draw (the row moves with the bed's draw by a large share of its tolerance), not in the map.
+#          draw (the row moves with the bed's draw by a large share of its tolerance), sampling (its spread over
+#          draws is no more than its balls' sampling error: docs/runs/wave4_map_summary.md), target (a calibration
+#          target the search did not bring in), not in the map.
 # doc: where to read why (relative to the repository root).
 rows:
   table1.K.D2:
@@ -52,11 +54,11 @@ rows:
     doc: docs/calibration.md
   fig01.alpha.theta3.5:
     verdict: draw
-    why: "its SD over five bed draws is 0.8 tolerance (3.66–7.90 cm⁻¹ over eight draws)"
+    why: "on the 24 cm bed its SD over five draws is 1.7 tolerances, 1.5 of them the bed's (seed 3 reads 7.84 cm⁻¹, the others 3.89–4.99)"
     doc: docs/calibration.md
   fig01.alpha.theta5:
-    verdict: draw
-    why: "its SD over five bed draws is 0.7 tolerance (0.28–0.70 cm⁻¹ over eight draws)"
+    verdict: sampling
+    why: "on the 24 cm bed its SD over five draws (0.071 cm⁻¹, 0.47 tolerance) is below its balls' sampling error at 128 balls (0.075): more balls, not another draw"
     doc: docs/calibration.md
   fig01.exponential_tail.theta3.5:
     verdict: draw
@@ -68,9 +70,9 @@ rows:
     doc: docs/calibration.md
   fig05.theta_T.Xi0.3:
     verdict: draw
-    why: "its SD over five bed draws is 0.55 tolerance (3.64–4.25°); it passes on the map's angles"
+    why: "on the 24 cm bed its SD over five draws is 0.51 tolerance, 0.36 of them the bed's (3.61–4.09°)"
     doc: docs/calibration.md
   fig04.theta_AB.D3:
-    verdict: draw
-    why: "its SD over five bed draws is 0.4 tolerance; it passes on the map's angles (4.1°), whose fit differs from the scorecard's"
+    verdict: target
+    why: "on the 24 cm bed it is 5.04–5.05° on all five draws (SD 0.01 tolerance; its balls' resampling SE 0.21°), 0.6° above the paper on every surface; wave 4's step toward it was rejected"
     doc: docs/calibration.md

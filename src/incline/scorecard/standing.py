@@ -13,6 +13,8 @@ VERDICTS = {
     "parameter": "reachable by a parameter",
     "model-form": "model-form: no parameter of the model reaches it",
     "draw": "the draw: it moves with the bed's draw",
+    "sampling": "the balls' sampling: it moves over the bed's draws no more than over resamples of its balls",
+    "target": "a calibration target the search did not bring in (docs/calibration.md)",
     "not in the map": "not in the map",
 }
 _SECTION = re.compile(r"^## (\S+): ours")
