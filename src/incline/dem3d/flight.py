@@ -14,6 +14,14 @@ from incline.dem3d.layout import NEVER
 
 
 @njit(cache=True)
+def whole_steps(t, dt):
+    """Whole steps of dt in a time t, NEVER where t is beyond any run."""
+    if t > 1e18 * dt:
+        return NEVER
+    return int(math.floor(t / dt))
+
+
+@njit(cache=True)
 def flight_steps(speed, gnorm, gap, dt):
     """Whole steps the ball can fly before its surface can have moved by gap."""
     if gap <= 0.0:
@@ -24,9 +32,7 @@ def flight_steps(speed, gnorm, gap, dt):
         t = gap / speed
     else:
         return NEVER
-    if t > 1e18 * dt:
-        return NEVER
-    return int(math.floor(t / dt))
+    return whole_steps(t, dt)
 
 
 @njit(cache=True)
@@ -49,9 +55,7 @@ def steps_to_plane(pz, vz, gz, level, dt):
             t = 2.0 * h / (-vz + math.sqrt(disc))
     else:
         return NEVER
-    if t > 1e18 * dt:
-        return NEVER
-    return int(math.floor(t / dt))
+    return whole_steps(t, dt)
 
 
 @njit(cache=True)
