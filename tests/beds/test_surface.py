@@ -3,6 +3,7 @@ ball of a batch starts on its own part of the whole width (paper Sec. II; docs/p
 from pathlib import Path
 
 import numpy as np
+import pytest
 import yaml
 from scipy import stats
 
@@ -32,12 +33,8 @@ def test_default_beds_are_wider_than_the_experiments_barrier():
 def test_a_bed_narrower_than_the_barrier_is_refused_naming_its_width():
     cfg = yaml.safe_load((ROOT / "config" / "config.yaml").read_text())
     cfg["beds"]["sand"]["width_cm"] = 20          # 20 balls of 10.3 mm need more than 20.6 cm
-    try:
+    with pytest.raises(config.ConfigError, match=r"beds\.sand\.width_cm = 20 is narrower than the experiment"):
         config.check(cfg)
-    except config.ConfigError as error:
-        assert "beds.sand.width_cm" in str(error) and "barrier" in str(error)
-    else:
-        raise AssertionError("a 20 cm bed passed for 10.3 mm balls")
 
 
 def test_balls_are_launched_uniformly_across_the_whole_width():
