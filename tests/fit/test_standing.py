@@ -3,10 +3,10 @@ reading (config/map_reading.yaml) held to the map's own summary."""
 from pathlib import Path
 
 import yaml
+from paper_fit import PAPER, table1_fit
 
 from incline import scorecard
 from incline.scorecard import standing
-from tests.fit.test_reports import PAPER, table1_fit
 
 ROOT = Path(__file__).resolve().parents[2]
 READING = yaml.safe_load((ROOT / "config" / "map_reading.yaml").read_text())
