@@ -75,8 +75,11 @@ def _parents(name):
     return [".".join(parts[:i]) for i in range(1, len(parts))]
 
 
+# Each file is parsed once per process: a workflow asks for the closures of many stages, and they share
+# most of their modules (parsing them again for each stage was half of planning the tiny workflow).
+@functools.cache
 def _imports(src, name, path):
-    """The incline modules that the file of module `name` imports."""
+    """The incline modules that the file of module `name` imports (a tuple)."""
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
     found = []
     for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
@@ -88,7 +91,7 @@ def _imports(src, name, path):
             # `from incline import beds` imports a module; `from incline.fit import model_L`, a name
             found += [f"{base}.{alias.name}" for alias in node.names
                       if _module_file(src, f"{base}.{alias.name}") is not None]
-    return [m for m in found if m == PACKAGE or m.startswith(PACKAGE + ".")]
+    return tuple(m for m in found if m == PACKAGE or m.startswith(PACKAGE + "."))
 
 
 def _absolute(module, level, package):
