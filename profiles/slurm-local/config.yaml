@@ -17,3 +17,27 @@ default-resources:
   mem_mb: 1000
   runtime: 30
   cpus_per_task: 1
+# On one node a Slurm job's fixed costs (sbatch, the job's own Snakemake start, the plugin's poll, whose
+# interval grows by 10 s while nothing finishes) exceed a cube's, fit's or figure's seconds of work: the
+# whole chain after the simulations runs as one group job. Group names replace the profile's, so `sims`
+# is repeated here.
+groups:
+  - simulate=sims
+  - cube=post
+  - fit=post
+  - figure_fig01=post
+  - figure_fig02=post
+  - figure_fig03=post
+  - figure_fig04=post
+  - figure_fig05=post
+  - figure_fig06=post
+  - figure_fig07=post
+  - figure_fig08=post
+  - figure_fig09=post
+  - figure_fig10=post
+  - figure_fig11=post
+  - figure_fig12=post
+  - energy_ledger=post
+  - regime_map=post
+  - scorecard=post
+  - table1=post
