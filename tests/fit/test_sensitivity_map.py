@@ -169,3 +169,13 @@ def test_row_values_from_balls_in_scorecard_units():
              for x in ("4.5", "16.5")}
     (K,) = sensitivity.row_values(balls, metric_config, "auto")
     assert K == pytest.approx((0.28**2 - 0.15**2) / (2 * 0.03))
+
+
+def test_base_sd_is_the_standard_error_of_the_base_point():
+    """The base point's rows are a constant plus the mean of n balls' noise: over 400 ball resamples their SD
+    is the bootstrap's standard error of that mean, the balls' SD (ddof 0) over sqrt(n), within 10%."""
+    J, h, measure, arms, sizes = _linear_model()
+    est = sensitivity.paired_differences(measure, arms, sizes, n_resample=400, seed=3)
+    n = sizes["c"]
+    balls = np.stack([measure("base", {"c": np.full(n, i)}) for i in range(n)])   # row values of ball i alone
+    np.testing.assert_allclose(est["base_sd"], balls.std(axis=0) / np.sqrt(n), rtol=0.1)

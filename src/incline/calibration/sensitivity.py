@@ -250,7 +250,8 @@ def paired_differences(measure, arms, sizes, n_resample, seed, base=BASE):
     sizes: {condition: number of balls}.
     Returns a dict of arrays: value (point → rows), and, row × parameter, up (f(up) − f(base)),
     down (f(down) − f(base)), central ((f(up) − f(down))/2; with one arm the one-sided difference
-    signed per step up), and for each of those a 95% percentile interval (`*_ci`, shape row × parameter × 2).
+    signed per step up), and for each of those a 95% percentile interval (`*_ci`, shape row × parameter × 2);
+    base_sd (rows): the base point's SD over the same resamples, what sampling its balls alone gives.
     """
     names = [base] + sorted({p for a in arms.values() for p in a.values() if p is not None and p != base})
 
@@ -271,9 +272,12 @@ def paired_differences(measure, arms, sizes, n_resample, seed, base=BASE):
     out = {"value": nominal, **changes(nominal)}
     rng = np.random.default_rng(seed)
     reps = {k: [] for k in ("up", "down", "central")}
+    base_reps = []
     for _ in range(int(n_resample)):
         resample = {c: rng.integers(0, n, n) for c, n in sizes.items()}
-        for k, v in changes(evaluate(resample)).items():
+        values = evaluate(resample)
+        base_reps.append(values[base])
+        for k, v in changes(values).items():
             reps[k].append(v)
     for k, r in reps.items():
         if r:
@@ -286,6 +290,13 @@ def paired_differences(measure, arms, sizes, n_resample, seed, base=BASE):
         else:
             lo = hi = np.full(out[k].shape, np.nan)
         out[f"{k}_ci"] = np.stack([lo, hi], axis=-1)
+    out["base_sd"] = np.full(nominal[base].shape, np.nan)
+    if base_reps:
+        r = np.stack(base_reps)
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)   # a row no resample measures: NaN
+            usable = np.isfinite(r).sum(axis=0) >= max(10, r.shape[0] // 2)
+            out["base_sd"] = np.where(usable, np.nanstd(r, axis=0, ddof=1), np.nan)
     return out
 
 
@@ -396,27 +407,22 @@ def jacobian_dataset(stored, settings, paper_values):
                    {"long_name": "each point's row values (row_units)"})
     ds = ds.assign_coords(point=("point", list(stored)))
     if draws:
-        rng = np.random.default_rng(settings["seed"])
-        resampled = np.stack([row_values(balls[BASE], metric_config, L0_mm,
-                                         {c: rng.integers(0, n, n) for c, n in sizes.items()})
-                              for _ in range(int(settings.get("n_resample", 200)))])
-        _add_draw_spread(ds, np.stack([base] + [values[p] for p in draws]), resampled, tol)
+        _add_draw_spread(ds, np.stack([base] + [values[p] for p in draws]), est["base_sd"], tol)
     ds.attrs.update(Conventions="CF-1.11", n_resample=int(settings.get("n_resample", 200)),
                     title="Sensitivity of the scorecard rows to the model's parameters (docs/sensitivity.md)")
     return ds
 
 
-def _add_draw_spread(ds, values, resampled, tolerance):
+def _add_draw_spread(ds, values, se, tolerance):
     """The rows' spread over the bed's draws (the base point's and sensitivity.draws'), values (draw, row),
-    beside what sampling the balls alone gives: the SD of the base point's rows over ball resamples,
-    resampled (replicate, row). The draws share the balls' seeds but not their fates (another surface), so
-    their spread holds the balls' sampling error too; what exceeds it, sqrt(sd² − se²), is the bed's."""
+    beside what sampling the balls alone gives: se (row), the SD of the base point's rows over ball
+    resamples (paired_differences' base_sd). The draws share the balls' seeds but not their fates (another
+    surface), so their spread holds the balls' sampling error too; what exceeds it, sqrt(sd² − se²), is the
+    bed's."""
     with np.errstate(all="ignore"), warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)   # a row no draw measures: NaN
         finite = np.isfinite(values).sum(axis=0)
         sd = np.where(finite >= 2, np.nanstd(values, axis=0, ddof=1), np.nan)
-        usable = np.isfinite(resampled).sum(axis=0) >= max(10, resampled.shape[0] // 2)
-        se = np.where(usable, np.nanstd(resampled, axis=0, ddof=1), np.nan)
     excess = np.sqrt(np.clip(sd**2 - se**2, 0.0, None))
     ds["draw_sd"] = ("row", sd, {"long_name": "standard deviation over the bed's draws (row_units)"})
     ds["draw_sd_over_tolerance"] = ("row", sd / tolerance, {"units": "1",
