@@ -242,6 +242,18 @@ calibration:
       holes: [-3, 3]
       radius_spread: [-1, 3]
       height_jitter: [-2, 2]
+    n_balls:               # balls per condition for these rows in every map of this search (the map's own: 64)
+      # Fixed 2026-12-21 18:10 UTC before the second search on the 24 cm bed (issue 24): 128 for every row whose 95%
+      # CI spans zero for some parameter in the first map (d35579a's ci_spans_zero); alpha and the Fig. 1 peak run
+      # 128 already. The targets, sigmas, loss, parameters, step bounds and stop rule are unchanged.
+      fig02.theta_T.D2: 128
+      fig04.theta_AB.D10.3: 128
+      table1.K.D10.3: 128
+      fig04.moving.D10.3.theta2.75: 128
+      fig04.theta_AB.D3: 128
+      table1.K.D6.3: 128
+      table1.K.D7.1: 128
+      fig05.theta_T.Xi0.3: 128
     band_rows:             # validation rows measured by every map too: the adopted point's band and its check
       - table1.K.D2
       - table1.K.D3

@@ -175,6 +175,15 @@ def test_map_config_moves_the_point_and_cuts_the_map_to_the_protocol():
     assert out["sensitivity"]["metrics"] == {"a": 1, "b": 2} and out["sensitivity"]["not_covered"] == {}
 
 
+def test_map_config_raises_the_named_rows_ball_counts_and_never_lowers_one():
+    config = {"calibration": {"gauss_newton": {"targets": {"a": {}}, "band_rows": ["b"], "parameters": {},
+                                               "n_balls": {"a": 128, "b": 32}}},
+              "sensitivity": {"parameters": {}, "metrics": {"a": {"n_balls": 64}, "b": {"n_balls": 64}}}}
+    out = gauss_newton.map_config(config)["sensitivity"]["metrics"]
+    assert out["a"]["n_balls"] == 128 and out["b"]["n_balls"] == 64
+    assert config["sensitivity"]["metrics"]["a"]["n_balls"] == 64
+
+
 def test_a_protocol_row_the_map_does_not_have_names_its_key():
     from incline.config import ConfigError
 
@@ -184,6 +193,9 @@ def test_a_protocol_row_the_map_does_not_have_names_its_key():
         gauss_newton.check(config)
     config["calibration"]["gauss_newton"] = {"targets": {}, "parameters": {"mu_rol": [-1, 1]}}
     with pytest.raises(ConfigError, match=r"calibration.gauss_newton.parameters: 'mu_rol'"):
+        gauss_newton.check(config)
+    config["calibration"]["gauss_newton"] = {"targets": {}, "parameters": {}, "n_balls": {"fig02.theta_T.D2": 128}}
+    with pytest.raises(ConfigError, match=r"calibration.gauss_newton.n_balls: 'fig02.theta_T.D2'"):
         gauss_newton.check(config)
 
 

@@ -202,6 +202,10 @@ properties:
           band_rows:
             type: array
             items: {type: string}
+          n_balls:
+            type: object
+            description: "row -> balls per condition in every map of the search, where more than sensitivity.metrics' count"
+            additionalProperties: {type: integer, minimum: 1}
           targets:
             type: object
             minProperties: 1

@@ -193,7 +193,8 @@ def judge(iteration, loss_here, previous=None):
 
 def map_config(config, values=None, iteration=0):
     """The config one iteration's map runs on: config moved to `values` ({dotted path: value}) with its
-    `sensitivity` section cut to the protocol's parameters and to its targets' and band rows' metrics.
+    `sensitivity` section cut to the protocol's parameters and to its targets' and band rows' metrics, each
+    row's ball count raised to the protocol's `n_balls` for it where that is larger.
     The first map (iteration 0) also runs the protocol's other draws of the bed (`draws`); the later maps
     run none, their steps taking the first map's spread over draws."""
     protocol = config["calibration"]["gauss_newton"]
@@ -204,6 +205,8 @@ def map_config(config, values=None, iteration=0):
     rows = list(protocol["targets"]) + [r for r in protocol.get("band_rows", []) if r not in protocol["targets"]]
     sens["parameters"] = {p: sens["parameters"][p] for p in protocol["parameters"]}
     sens["metrics"] = {r: sens["metrics"][r] for r in rows}
+    for row, n_balls in protocol.get("n_balls", {}).items():
+        sens["metrics"][row]["n_balls"] = max(int(sens["metrics"][row]["n_balls"]), int(n_balls))
     sens["not_covered"] = {}
     sens.pop("draws", None)
     if int(iteration) == 0 and protocol.get("draws"):
@@ -224,6 +227,11 @@ def check(config):
         for row in names:
             if row not in sens["metrics"]:
                 raise grid.ConfigError(f"calibration.gauss_newton.{key}: {row!r} is not a row of sensitivity.metrics")
+    mapped = set(protocol["targets"]) | set(protocol.get("band_rows", []))
+    for row in protocol.get("n_balls", {}):
+        if row not in mapped:
+            raise grid.ConfigError(f"calibration.gauss_newton.n_balls: {row!r} is not one of the search's targets "
+                                   "or band_rows")
     for name in protocol["parameters"]:
         if name not in sens["parameters"]:
             raise grid.ConfigError(f"calibration.gauss_newton.parameters: {name!r} is not one of "
