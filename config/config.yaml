@@ -1,7 +1,10 @@
 # Default config: every figure of the paper at reduced statistics (minutes on 2 cores).
 # Paper units, with the unit in each key's name. config/paper.yaml holds the paper's statistics.
 seed: 19980501
-batch_size: 50
+batch_size: 50           # balls per batch, each batch one seed: another size draws other launch positions
+batches_per_job: 4       # a job runs up to 4 consecutive batches of a point into one file: each keeps its own
+                         # seed, so this sets only the job count (every default point is one job; a job
+                         # costs ~1.5 s before its first ball). Raising n_balls reruns a point's last file.
 
 beds:
   sand:            # the experiments' surface: glued sand grains (paper: r 0.20-0.25 mm), compacity 0.8

@@ -1,11 +1,15 @@
-"""One simulation batch: a point of the grid to its per-ball records, labelled and checked.
+"""Simulation batches: a point of the grid to its per-ball records, labelled and checked.
 
-Public: BatchError, simulate.
+Public: BatchError, simulate, simulate_run.
+A batch is the draw's unit: its balls come from one seed. A job may run several consecutive batches
+(simulate_run) into one file, each from its own seed, so how batches are grouped into jobs never
+changes a ball.
 """
 import logging
 import time
 
 import numpy as np
+import xarray as xr
 
 from incline import engines, records
 from incline.launch import speed_from_runup
@@ -53,4 +57,16 @@ def simulate(engine, bed, D, theta, Xi, batch, batch_size, settings, seed):
     balls["Xi"].attrs.update(units="m", long_name="run-up on the smooth sheet")
     balls.attrs["seed_entropy"] = str(seed.entropy)
     balls.attrs["seed_spawn_key"] = ",".join(map(str, seed.spawn_key))
+    return balls
+
+
+def simulate_run(engine, bed, D, theta, Xi, first, count, batch_size, settings, seed_of):
+    """Batches first, ..., first + count - 1 of a point as one dataset over their balls, batch b drawn
+    from seed_of(b): ball for ball the batches that separate simulate() calls give."""
+    runs = [simulate(engine, bed, D, theta, Xi, b, batch_size, settings, seed_of(b))
+            for b in range(int(first), int(first) + int(count))]
+    balls = xr.concat(runs, dim="ball", data_vars="minimal", coords="minimal", compat="equals",
+                      combine_attrs="drop_conflicts")
+    balls.attrs["seed_spawn_key"] = ";".join(run.attrs["seed_spawn_key"] for run in runs)
+    balls.attrs["batches"] = f"{int(first)}-{int(first) + int(count) - 1}"
     return balls

@@ -1,7 +1,7 @@
 """The pipeline's config, read as plain dicts: checks the schema cannot express, and the grid.
 
 Public: ConfigError, check, fmt, bed_file, campaign_points, trace_points, wants_ledger, batch_size,
-batch_count, bed_geometry, engine_settings.
+batches_per_job, point_batches, batch_count, bed_geometry, engine_settings.
 Points are tuples of canonical strings (D in mm, θ in degrees, X_i in cm), exactly as they appear
 in result paths, so the Snakemake rules and the library agree on every file name.
 """
@@ -278,6 +278,24 @@ def batch_size(config, engine):
     return config["engines"][engine].get("batch_size", config["batch_size"])
 
 
+def batches_per_job(config, engine):
+    """Consecutive batches one simulation job runs into one file: its own `batches_per_job`, else the
+    global one, else 1. Each batch keeps its own seed, so this sets the job count, never a ball."""
+    return config["engines"][engine].get("batches_per_job", config.get("batches_per_job", 1))
+
+
+def point_batches(config):
+    """{(engine, bed, D, theta, Xi): batches}: at each simulated point, the most batches a campaign
+    holding it needs (the batches are shared; each campaign keeps its first n_balls balls)."""
+    out = {}
+    for name, campaign in config["campaigns"].items():
+        n = batch_count(campaign["n_balls"], batch_size(config, campaign["engine"]))
+        for point in campaign_points(config, name):
+            key = (campaign["engine"], campaign["bed"], *point)
+            out[key] = max(out.get(key, 0), n)
+    return out
+
+
 def bed_geometry(config, name):
     """A bed's generator settings: its config slice without its contact properties, so that a contact
     edit reruns the simulations on the bed but not the bed itself. Without holes (holes_per_cm2 absent
@@ -294,10 +312,11 @@ _HOLE_KEYS = ("holes_per_cm2", "hole_radius_mm", "hole_radius_spread_mm")
 
 
 def engine_settings(config, engine, bed=None):
-    """An engine's physics settings for balls on `bed`: its config slice without the batch size, with
+    """An engine's physics settings for balls on `bed`: its config slice without the batch layout, with
     the bed's own contact properties (`beds.<bed>.contact`) overriding the engine's: the glued sand and
     the MD's plane of 1 mm grains are different materials."""
-    settings = {key: value for key, value in config["engines"][engine].items() if key != "batch_size"}
+    settings = {key: value for key, value in config["engines"][engine].items()
+                if key not in ("batch_size", "batches_per_job")}
     if bed is not None:
         settings.update(config["beds"][bed].get("contact", {}))
     return settings

@@ -69,6 +69,16 @@ def test_raising_n_balls_runs_only_the_new_batches(tree):
     assert planned(tree) == batch_outputs(config, "sweep", batches=[1]) | downstream(config, {"sweep"})
 
 
+def test_batches_per_job_groups_a_points_batches_and_reruns_only_the_grown_files(tree):
+    """Three batches at two per job: files batch0 (batches 0-1, grown from one batch) and batch2 (new); the
+    points that still need one batch keep their files."""
+    config = read_config(tree)
+    config["campaigns"]["sweep"]["n_balls"] = 3 * config["batch_size"]
+    config["batches_per_job"] = 2
+    write_config(tree, config)
+    assert planned(tree) == batch_outputs(config, "sweep", batches=[0, 2]) | downstream(config, {"sweep"})
+
+
 def test_a_figure_option_reruns_that_figure_only(tree):
     config = read_config(tree)
     config["figures"]["fig01"]["bins"] = 7

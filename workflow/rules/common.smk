@@ -83,15 +83,34 @@ def bed_settings(w):
     return plain(grid.bed_geometry(config, w.bed))
 
 
+POINT_BATCHES = grid.point_batches(config)
+
+
 def batch_paths(name):
-    """Every batch file a campaign needs."""
+    """Every simulation file a campaign needs: batch{b}.nc holds batches b, b + 1, ... up to
+    batches_per_job of them (batches_run), b a multiple of batches_per_job."""
     c = config["campaigns"][name]
     n = grid.batch_count(c["n_balls"], grid.batch_size(config, c["engine"]))
+    per_job = grid.batches_per_job(config, c["engine"])
     return [
         f"results/sims/{c['engine']}/{c['bed']}/D{D}/theta{theta}/Xi{Xi}/batch{b}.nc"
         for D, theta, Xi in grid.campaign_points(config, name)
-        for b in range(n)
+        for b in range(0, n, per_job)
     ]
+
+
+def batches_run(w):
+    """How many batches the simulation file batch{w.batch}.nc holds: up to batches_per_job, as many as
+    the campaigns holding its point need."""
+    per_job = grid.batches_per_job(config, w.engine)
+    needed = POINT_BATCHES.get((w.engine, w.bed, w.D, w.theta, w.Xi), 0)
+    first = int(w.batch)
+    if first % per_job or first >= needed:
+        raise WorkflowError(
+            f"results/sims/{w.engine}/{w.bed}/D{w.D}/theta{w.theta}/Xi{w.Xi}/batch{w.batch}.nc is no simulation"
+            f" file of the config: its point needs {needed} batches, {per_job} to a file"
+        )
+    return min(per_job, needed - first)
 
 
 def trace_paths(name):

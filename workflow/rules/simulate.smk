@@ -14,11 +14,17 @@ rule simulate:
     threads: 1
     resources:
         mem_mb=800,
-        runtime=120,
+        runtime=lambda w: 120 * batches_run(w),
     params:
         engine=lambda w: w.engine,
         bed=lambda w: w.bed,
-        point=lambda w: {"D_mm": w.D, "theta_deg": w.theta, "Xi_cm": w.Xi, "batch": int(w.batch)},
+        point=lambda w: {
+            "D_mm": w.D,
+            "theta_deg": w.theta,
+            "Xi_cm": w.Xi,
+            "batch": int(w.batch),
+            "batches": batches_run(w),
+        },
         settings=lambda w: plain(
             grid.engine_settings(config, w.engine, w.bed)
             | {"ledger": grid.wants_ledger(config, w.engine, w.bed, (w.D, w.theta, w.Xi))}

@@ -22,7 +22,9 @@ $defs:
 
 properties:
   seed: {type: integer, minimum: 0, description: global seed of every batch's SeedSequence}
-  batch_size: {type: integer, minimum: 1, description: balls per simulation batch file}
+  batch_size: {type: integer, minimum: 1, description: "balls per simulation batch: one seed each, the draw's unit"}
+  batches_per_job: {type: integer, minimum: 1, default: 1,
+                    description: "consecutive batches one simulation job runs into one file (never changes a ball)"}
 
   beds:
     type: object
@@ -95,7 +97,8 @@ properties:
                         description: "rolling stiffness: ai2011 (2.25 mu_roll^2 lever^2 k_n, dashpot) or epsd2 (k_t lever^2, no dashpot)"}
           roll_stiffness: {type: number, exclusiveMinimum: 0, default: 1.0,
                            description: "a factor on the convention's rolling stiffness"}
-          batch_size: {type: integer, minimum: 1, description: "balls per batch file for this engine"}
+          batch_size: {type: integer, minimum: 1, description: "balls per batch for this engine"}
+          batches_per_job: {type: integer, minimum: 1, description: "batches per simulation job for this engine"}
       bds2d:
         type: object
         additionalProperties: false
@@ -105,7 +108,8 @@ properties:
           mu: {type: number, minimum: 0}
           g_m_s2: {type: number, minimum: 0, default: 9.81}
           line_per_ball: {type: boolean, default: true}
-          batch_size: {type: integer, minimum: 1, description: "balls per batch file for this engine"}
+          batch_size: {type: integer, minimum: 1, description: "balls per batch for this engine"}
+          batches_per_job: {type: integer, minimum: 1, description: "batches per simulation job for this engine"}
 
   campaigns:
     type: object
