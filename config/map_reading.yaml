@@ -1,8 +1,8 @@
 # The sensitivity map's reading of each scorecard row that it (or the draws beside it) speaks to: which lever
-# reaches the paper, if any. Written by a person from the map at the calibrated point
-# (docs/runs/sensitivity_summary_adopted.md, `snakemake --cores 2 sensitivity` at 1bac66a; docs/sensitivity.md,
-# "The map at the calibrated point") and the five bed draws beside it (docs/calibration.md, "The bed's
-# realisation"). tests/fit/test_standing.py holds every "parameter" and "model-form" verdict below to the
+# reaches the paper, if any. Written by a person from the full map on the 24 cm bed at the default point
+# (docs/runs/wide_bed_map_summary.md, `snakemake --cores 2 sensitivity` on a fresh clone of e0c4312, with its
+# five bed draws; docs/calibration.md, "The full map on the wide bed"); re-read 2026-12-21 from the 2 cm
+# strip's map (docs/runs/sensitivity_summary_adopted.md, 1bac66a), which it replaces. tests/fit/test_standing.py holds every "parameter" and "model-form" verdict below to the
 # summary's steps (parameter: the best step reaches the paper in at most incline.scorecard.standing's
 # REACHABLE_STEPS steps; model-form: no step does). After a new map, read its summary.md again and edit this.
 #
@@ -14,43 +14,43 @@
 rows:
   table1.K.D2:
     verdict: model-form
-    why: "no parameter reaches it: the radius spread, the strongest lever, is 26 steps away; the small ball's impacts are too glancing (energy ledger)"
+    why: "no parameter reaches it on the 24 cm bed: the radius spread, the strongest lever, is 24 steps away; the small ball's impacts are too glancing (energy ledger)"
     doc: docs/sensitivity.md
   table1.K.D3:
     verdict: model-form
-    why: "no parameter reaches it: the radius spread is 14 steps away, every contact parameter 34 or more"
+    why: "no parameter reaches it on the 24 cm bed: the radius spread is 13 steps away, every contact parameter 34 or more"
     doc: docs/sensitivity.md
   table1.K.D4.7:
     verdict: parameter
     parameter: radius_spread up
-    why: "the radius spread up, 4.9 steps, at +5.5 tolerances per step on α(3.5°)"
+    why: "the radius spread up, 4.8 steps, at +6.2 tolerances per step on α(5°)"
     doc: docs/sensitivity.md
   energy.travel_before_trapping:
     verdict: parameter
     parameter: radius_spread down
-    why: "the radius spread down or μ_r down, 6 steps each, each breaking α(3.5°) and the 10.3 mm ball's 2.75° row"
+    why: "the radius spread down (6.1 steps) or μ_r down (6.9), the first breaking α(5°) by 6.2 tolerances a step, the second the 10.3 mm ball's 2.75° row by 10"
     doc: docs/sensitivity.md
   fig01.peak.theta3.5:
     verdict: parameter
-    parameter: mu_roll up
-    why: "μ_r up (4.3 steps) or holes up (5.7), each raising θ_T(2 mm) and α(5°) past their tolerances on the way"
+    parameter: radius_spread up
+    why: "the radius spread up, 1.2 steps, at +6.2 tolerances per step on α(5°); μ_r up (3.9 steps) breaks the 10.3 mm ball's 2.75° row"
     doc: docs/sensitivity.md
   fig01.peak.theta5:
     verdict: parameter
-    parameter: mu_roll up
+    parameter: radius_spread up
     why: "as at 3.5° (the map measures the peak at 3.5° only)"
     doc: docs/sensitivity.md
   table1.V_l.D2:
     verdict: draw
-    why: "its SD over five bed draws is 5.8 tolerances; the map cannot resolve it (only μ_r up, within its CI of 0)"
+    why: "on the 24 cm bed its SD over five draws is 4.45 tolerances, 2.41 of them the bed's (3.1–6.0 cm/s); a step of μ down moves it 2.5 tolerances"
     doc: docs/calibration.md
   table1.V_l.D3:
     verdict: draw
-    why: "its SD over five bed draws is 1.6 tolerances; no parameter step moves it toward the paper"
+    why: "on the 24 cm bed its SD over five draws is 1.51 tolerances, 0.96 of them the bed's; no step moves it outside its CI of 0"
     doc: docs/calibration.md
   table1.V_l.D4.7:
     verdict: draw
-    why: "its SD over five bed draws is 0.5 tolerance (it fails on seed 2)"
+    why: "on the 24 cm bed its SD over five draws is 0.65 tolerance, 0.47 of them the bed's (8.6–12.0 cm/s); no step moves it outside its CI of 0"
     doc: docs/calibration.md
   fig01.alpha.theta3.5:
     verdict: draw

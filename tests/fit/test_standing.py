@@ -10,7 +10,7 @@ from incline.scorecard import standing
 
 ROOT = Path(__file__).resolve().parents[2]
 READING = yaml.safe_load((ROOT / "config" / "map_reading.yaml").read_text())
-SUMMARY = (ROOT / "docs" / "runs" / "sensitivity_summary_adopted.md").read_text()
+SUMMARY = (ROOT / "docs" / "runs" / "wide_bed_map_summary.md").read_text()
 
 
 def test_the_reading_agrees_with_the_map():
