@@ -1,6 +1,6 @@
 """The two engines behind one interface: config settings (paper units) → engine Params → a batch.
 
-Public: params, run_batch, trace.
+Public: params, run_batch, trace, warm_up.
 Settings are the config's `engines.<name>` slice, as plain builtins; this is the one place that
 knows how config keys map onto each engine's SI Params. An engine's module (and its numba kernels)
 is executed only when a job first uses it, so a dem3d batch never loads bds2d.
@@ -77,3 +77,32 @@ def trace(engine, bed, D, theta_deg, V_i, settings, t_max, sample_dt):
     p = params(engine, settings)
     pos, vel, omega = dem3d.launch_state(bed, D, V_i, bed.attrs["width"] / 2, p, theta_deg)
     return dem3d.trace(bed, D, theta_deg, pos, vel, omega, p, t_max=t_max, sample_dt=sample_dt)
+
+
+# Settings of the warm-up's balls: numba compiles a kernel per argument types, never per value, so any
+# settings compile what every job calls
+_WARM_UP_SETTINGS = {
+    "dem3d": dict(e_n=0.6, mu=0.13, t_c_s=1e-4, dt_per_t_c=0.02, contact_law="linear", clip_normal_force=False,
+                  v_stop_cm_s=0.1, t_rest_s=0.01, t_max_s=0.05),
+    "bds2d": dict(e_n=0.6, mu=0.13),
+}
+
+
+def warm_up(engine):
+    """Compile, or load from numba's cache, every kernel a job of `engine` calls (dem3d: a batch with
+    and without the energy ledger, and a trace), each on one ball over three grains; returns the
+    variants run. Run once before the jobs, it spares jobs that start together each compiling the
+    same kernel (~30 CPU-s apiece on an empty cache)."""
+    from incline import beds
+
+    settings = _WARM_UP_SETTINGS[engine]
+    bed = beds.make_bed(x=[0.002, 0.004, 0.006], y=[0.001, 0.002, 0.003], r=[2.25e-4] * 3, length=0.008,
+                        width=0.004)
+    seed = np.random.SeedSequence(0)
+    if engine == "bds2d":
+        run_batch(engine, bed, 2e-3, 3.5, 0.02, 1, seed, settings)
+        return ["batch"]
+    for ledger in (False, True):
+        run_batch(engine, bed, 2e-3, 3.5, 0.02, 1, seed, {**settings, "ledger": ledger})
+    trace(engine, bed, 2e-3, 3.5, 0.02, settings, t_max=0.01, sample_dt=1e-3)
+    return ["batch", "batch with the ledger", "trace"]

@@ -67,17 +67,16 @@ def write_config(workdir, config):
     (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
 
 
-# The kernels a job calls (bed relaxation, dem3d, bds2d), through the simulate stage's library calls on
-# the tiny config's sand bed and engine settings, so the cached specialisations are the jobs' own.
+# The kernels a job calls (bed relaxation; dem3d's batch, ledger and trace; bds2d), as the bed and kernels
+# jobs compile them: the tiny config's sand bed, then incline.engines.warm_up.
 WARM_UP = """
-import sys, numpy as np, yaml
-from incline import batches, beds, config as grid
+import sys, yaml
+from incline import beds, engines, config as grid
 from incline.units import si
 cfg = yaml.safe_load(open(sys.argv[1]))
-bed = beds.generate(**si(grid.bed_geometry(cfg, "sand")))
+beds.generate(**si(grid.bed_geometry(cfg, "sand")))
 for engine in ("dem3d", "bds2d"):
-    batches.simulate(engine, bed, 2e-3, 3.5, 2e-3, 0, 1, grid.engine_settings(cfg, engine, "sand"),
-                     np.random.SeedSequence(0))
+    engines.warm_up(engine)
 """
 
 

@@ -25,7 +25,8 @@ def test_dry_run_plans_one_job_per_point(workflow_copy):
     assert len(points) == n_candidates(calibration)
     assert all(p.startswith("results/calibration/points/") and p.endswith(".nc") for p in points)
     assert len(beds) == len(calibration["roughness"])
-    assert {rule for rule, _ in jobs} == {"calibration_bed", "calibration_point", "calibration_gather", "code_stamp"}
+    assert {rule for rule, _ in jobs} == {"calibration_bed", "calibration_point", "calibration_gather", "code_stamp",
+                                          "kernels"}
     assert not {rule for rule, _ in planned(workflow_copy)} & {"calibration_point", "calibration_gather"}
 
 

@@ -73,7 +73,7 @@ def test_default_config_plans_every_stage(workflow_copy):
     jobs = planned(workflow_copy)
     rules = {rule for rule, _ in jobs}
     paper_figures = {f"figure_{fig}" for fig in config["figures"] if fig not in ("table1", "energy_ledger")}
-    assert rules == {"code_stamp", "bed", "bed_figure", "simulate", "trace", "cube", "fit", "regime_map",
+    assert rules == {"code_stamp", "kernels", "bed", "bed_figure", "simulate", "trace", "cube", "fit", "regime_map",
                      "table1", "energy_ledger", "scorecard"} | paper_figures
     assert {out for rule, out in jobs if rule == "cube"} == {f"results/cubes/{c}.nc" for c in config["campaigns"]}
 

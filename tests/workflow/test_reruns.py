@@ -115,12 +115,16 @@ def test_editing_a_bed_reruns_that_bed_and_what_stands_on_it(tree):
     assert planned(tree) == expected | downstream(config, campaigns)
 
 
+def kernel_jobs(*engines):
+    return {("kernels", f"results/code/{engine}-kernels.txt") for engine in engines}
+
+
 def test_editing_the_dem3d_source_reruns_dem3d_work_only(tree):
     with open(tree / "src" / "incline" / "dem3d" / "kernel.py", "a") as handle:
         handle.write("\n# an edit\n")
     config = read_config(tree)
     campaigns = dem3d_campaigns(config)
-    expected = set().union(*(batch_outputs(config, c) for c in campaigns))
+    expected = set().union(*(batch_outputs(config, c) for c in campaigns)) | kernel_jobs("dem3d")
     assert planned(tree) == (expected | trace_jobs(config) | downstream(config, campaigns, traces=True)
                              | restamped(tree, "incline/dem3d/kernel.py"))
 
@@ -152,7 +156,7 @@ def test_editing_the_ball_record_reruns_all_but_the_beds(tree):
         handle.write("\n# an edit\n")
     config = read_config(tree)
     campaigns = set(config["campaigns"])
-    expected = set().union(*(batch_outputs(config, c) for c in campaigns))
+    expected = set().union(*(batch_outputs(config, c) for c in campaigns)) | kernel_jobs("dem3d", "bds2d")
     bed_figures = {("bed_figure", f"results/figures/bed_{bed}.png") for bed in config["beds"]}
     assert planned(tree) == (expected | trace_jobs(config) | downstream(config, campaigns, traces=True) | bed_figures
                              | restamped(tree, "incline/records.py"))

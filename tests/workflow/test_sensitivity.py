@@ -21,7 +21,7 @@ def test_dry_run_plans_the_map_and_rule_all_does_not(workflow_copy):
     assert len(points) == 1 + arms + len(config["sensitivity"].get("draws", []))
     assert "results/sensitivity/points/base.nc" in points and "results/sensitivity/points/holes__up.nc" in points
     assert {rule for rule, _ in jobs} == {"sensitivity_bed", "sensitivity_point", "sensitivity_gather",
-                                          "code_stamp"}
+                                          "code_stamp", "kernels"}
     assert not {rule for rule, _ in planned(workflow_copy)} & {"sensitivity_point", "sensitivity_gather",
                                                                "sensitivity_bed"}
 

@@ -57,6 +57,7 @@ rule calibration_point:
     input:
         bed=lambda w: calibration_bed_path(calibration_candidate(w)),
         code=code("stages.calibration_point", "dem3d"),
+        kernels=ancient("results/code/dem3d-kernels.txt"),
     output:
         point="results/calibration/points/{point}.nc",
     log:

@@ -105,6 +105,7 @@ use rule sensitivity_point as calibration_map_point with:
     input:
         bed=gn_bed,
         code=code("stages.sensitivity_point", "dem3d"),
+        kernels=ancient("results/code/dem3d-kernels.txt"),
     output:
         point=f"{GN_DIR}/iter{{iteration}}/points/{{point}}.nc",
     log:

@@ -58,6 +58,7 @@ rule sensitivity_point:
     input:
         bed=lambda w: sensitivity_bed_path(sensitivity_candidate(w)),
         code=code("stages.sensitivity_point", "dem3d"),
+        kernels=ancient("results/code/dem3d-kernels.txt"),
     output:
         point=f"{SENSITIVITY_DIR}/points/{{point}}.nc",
     log:

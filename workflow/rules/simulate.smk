@@ -1,10 +1,36 @@
 # Simulation batches and single trajectories. A batch file is shared by every campaign holding its point.
 
 
+def kernels_ready(w):
+    """The engine's kernels, compiled by their own job before any simulation: an input whose date is
+    ignored (ancient), so recompiling them reruns nothing that their code stamp does not."""
+    return ancient(f"results/code/{w.engine}-kernels.txt")
+
+
+rule kernels:
+    input:
+        code=lambda w: code("stages.kernels", w.engine),
+    output:
+        done="results/code/{engine}-kernels.txt",
+    log:
+        "logs/kernels/{engine}.log",
+    benchmark:
+        "benchmarks/out/kernels/{engine}.tsv"
+    threads: 1
+    resources:
+        mem_mb=800,
+        runtime=15,
+    params:
+        engine=lambda w: w.engine,
+    script:
+        "../scripts/kernels.py"
+
+
 rule simulate:
     input:
         bed=lambda w: grid.bed_file(config, w.bed),
         code=lambda w: code("stages.simulate", w.engine),
+        kernels=kernels_ready,
     output:
         batch="results/sims/{engine}/{bed}/D{D}/theta{theta}/Xi{Xi}/batch{batch}.nc",
     log:
@@ -47,6 +73,7 @@ rule trace:
     input:
         bed=lambda w: grid.bed_file(config, w.bed),
         code=lambda w: code("stages.trace", w.engine),
+        kernels=kernels_ready,
     output:
         trace="results/traces/{engine}/{bed}/D{D}/theta{theta}/Vi{Vi}/trace.nc",
     log:
