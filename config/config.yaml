@@ -246,7 +246,7 @@ calibration:
       radius_spread: [-1, 3]
       height_jitter: [-2, 2]
     n_balls:               # balls per condition for these rows in every map of this search (the map's own: 64)
-      # Fixed 2026-12-21 18:10 UTC before the second search on the 24 cm bed (issue 24): 128 for every row whose 95%
+      # Fixed 2026-12-21 17:55 UTC before the second search on the 24 cm bed (issue 24): 128 for every row whose 95%
       # CI spans zero for some parameter in the first map (d35579a's ci_spans_zero); alpha and the Fig. 1 peak run
       # 128 already. The targets, sigmas, loss, parameters, step bounds and stop rule are unchanged.
       fig02.theta_T.D2: 128
