@@ -13,8 +13,9 @@ default-resources:
   slurm_account: "your_account"
   slurm_partition: "standard"
   cpus_per_task: 1
-# Hundreds of small batches are bundled: 40 batch jobs run inside one SLURM job.
+# Hundreds of small batches are bundled: 10 simulation jobs (up to batches_per_job = 4 batches each, so up
+# to 40 batches) run inside one SLURM job.
 groups:
   - simulate=sims
 group-components:
-  - sims=40
+  - sims=10
