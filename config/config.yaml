@@ -14,6 +14,9 @@ beds:
     # Wave 4 (the 24 cm bed: `snakemake --cores 2 calibrate`, 2026-12-21 12:38-14:35 UTC, worktree of d35579a):
     # loss 7.79 here; step 0 converged by the stop rule (every parameter within its 1 sigma) and its proposal
     # was rejected (52.8), so these values stay, adopted again (docs/calibration.md, docs/runs/calibration_result_wave4.yaml).
+    # Its second search (128 balls where the first map's CI spans zero; fresh clone of 2ab2b79, 2026-12-21
+    # 17:55-19:33 UTC): loss 3.65 here, converged at step 0 again, proposal rejected (26.3): adopted again
+    # (docs/runs/calibration_result_wave4_128.yaml).
     # Calibrated in two waves before it (docs/calibration.md). Wave 2 (`snakemake --cores 2 calibrate_grid`, 2026-12-16 08:21
     # UTC, commit de3d225, 26 points, best loss 0.50): the glue layer as EPSD rolling resistance (mu_roll 0.04, the
     # ball's lever) and a low restitution (e_n 0.3). Wave 3 (`snakemake --cores 2 calibrate`, damped Gauss-Newton on
