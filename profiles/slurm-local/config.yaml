@@ -19,11 +19,9 @@ default-resources:
   cpus_per_task: 1
 # On one node a Slurm job's fixed costs (sbatch, the job's own Snakemake start, the plugin's poll, whose
 # interval grows by 10 s while nothing finishes) exceed a cube's, fit's or figure's seconds of work: the
-# whole chain after the simulations runs as one group job, and the kernels' compile job joins the
-# simulations' group (it precedes every simulation, so they form one group job). Group names replace the
-# profile's, so `sims` is repeated here.
+# whole chain after the simulations runs as one group job. Group names replace the profile's, so `sims`
+# is repeated here.
 groups:
-  - kernels=sims
   - simulate=sims
   - cube=post
   - fit=post
