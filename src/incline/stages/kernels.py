@@ -1,6 +1,6 @@
 """Stage kernels: an engine's numba kernels compiled once, before its simulation and trace jobs.
 
-inputs: code (the engine's code stamp); outputs: done (a line per kernel variant and its time);
+inputs: code (the engine's code stamp); outputs: done (one line: the variants compiled or loaded, and the time);
 params: engine.
 """
 import time
