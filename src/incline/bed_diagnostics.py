@@ -207,7 +207,10 @@ def _delaunay(points, width):
     edges = np.concatenate([s[:, [0, 1]], s[:, [1, 2]], s[:, [2, 0]],
                             s[:, [1, 0]], s[:, [2, 1]], s[:, [0, 2]]])
     edges = edges[edges[:, 0] < n]
-    edges = np.unique(edges, axis=0)
+    # unique rows in lexicographic order, through a 1-D key (np.unique(axis=0) takes twice as long)
+    m = np.int64(extended.shape[0])
+    key = np.unique(edges[:, 0].astype(np.int64) * m + edges[:, 1])
+    edges = np.stack([key // m, key % m], axis=1)
     return (edges, extended, origin), (tri, extended)
 
 
