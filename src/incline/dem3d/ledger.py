@@ -17,11 +17,14 @@ from numba import njit
 
 from incline.dem3d.layout import NORMAL_DASHPOT, ROLLING_DASHPOT, ROLLING_FRICTION, SLIDING, TANGENTIAL_DASHPOT
 
-# chan, each channel's force and torque at the current evaluation, is a tuple of the components a
-# channel can have (a tuple lives in registers; an array would cost a store and a load per add):
-# the normal dashpot's force (0-2), the tangential dashpot's force and torque (3-8), the sliding
-# force and torque (9-14), the rolling friction's torque (15-17), the rolling dashpot's (18-20).
+# The ledger's state, `book`, is a tuple (a tuple lives in registers; an array would cost a store and
+# a load per add): (chan, lost, found, stored, n_touched).
+# chan: each channel's force and torque at the current evaluation, the components a channel can have:
+#   the normal dashpot's force (0-2), the tangential dashpot's force and torque (3-8), the sliding
+#   force and torque (9-14), the rolling friction's torque (15-17), the rolling dashpot's (18-20).
 # lost: the energy each channel has taken (J), a 5-tuple in the order of layout's channel numbers.
+# found: bit q set if the last step's contact q is found again at this evaluation.
+# stored: the springs' stored energy at this evaluation. n_touched: the grains touched so far.
 
 
 @njit(cache=True, inline="always")
@@ -30,26 +33,35 @@ def no_forces():
 
 
 @njit(cache=True, inline="always")
-def nothing_lost():
-    return (0.0, 0.0, 0.0, 0.0, 0.0)
+def new_book():
+    """The ledger at the start of a run: nothing charged, nothing stored, nothing touched."""
+    return no_forces(), (0.0, 0.0, 0.0, 0.0, 0.0), 0, 0.0, 0
 
 
 @njit(cache=True, inline="always")
-def charge(lost, chan, scale, vx, vy, vz, wx, wy, wz):
+def fresh_book(book):
+    """The ledger at the start of an evaluation: no channel forces yet, nothing found or stored."""
+    return no_forces(), book[1], 0, 0.0, book[4]
+
+
+@njit(cache=True, inline="always")
+def charge(book, scale, vx, vy, vz, wx, wy, wz):
     """Charge each channel scale times its power F·v + T·ω (its energy lost is minus its work)."""
+    chan, lost, found, stored, n_touched = book
     (n0, n1, n2, d0, d1, d2, d3, d4, d5, s0, s1, s2, s3, s4, s5, f3, f4, f5, r3, r4, r5) = chan
-    return (lost[0] - scale * (n0 * vx + n1 * vy + n2 * vz),
+    lost = (lost[0] - scale * (n0 * vx + n1 * vy + n2 * vz),
             lost[1] - scale * (d0 * vx + d1 * vy + d2 * vz + d3 * wx + d4 * wy + d5 * wz),
             lost[2] - scale * (s0 * vx + s1 * vy + s2 * vz + s3 * wx + s4 * wy + s5 * wz),
             lost[3] - scale * (f3 * wx + f4 * wy + f5 * wz),
             lost[4] - scale * (r3 * wx + r4 * wy + r5 * wz))
+    return chan, lost, found, stored, n_touched
 
 
 @njit(cache=True, inline="always")
-def charge_half(lost, chan, scale, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz):
+def charge_half(book, scale, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz):
     """The run's first evaluation acts over its second half kick only, the last one over its first:
     charge scale (±dt/2) times the power at v + a dt/4, the mean velocity of that half kick."""
-    return charge(lost, chan, scale, vx + 0.5 * hdt * ax, vy + 0.5 * hdt * ay, vz + 0.5 * hdt * az,
+    return charge(book, scale, vx + 0.5 * hdt * ax, vy + 0.5 * hdt * ay, vz + 0.5 * hdt * az,
                   wx + 0.5 * hdt * alx, wy + 0.5 * hdt * aly, wz + 0.5 * hdt * alz)
 
 
@@ -107,9 +119,32 @@ def charge_contact(chan, lost, s, rolling, delta, ncx, ncy, ncz, forces, e_t_old
 
 
 @njit(cache=True, inline="always")
-def charge_ended(lost, tab_xi, old, n_old, found):
+def charge_one(book, touched, tab_xi, old, new, q, c, pid, s, rolling, delta, ncx, ncy, ncz, forces):
+    """Contact c's charges (charge_contact), from its springs' energies at the last step (slots 6, 7 of
+    row q, -1 for a new contact) to this step's (row c); its grain counted the first time it is touched;
+    slot q marked found again."""
+    chan, lost, found, stored, n_touched = book
+    e_t = e_r = 0.0
+    if q >= 0:
+        e_t, e_r = tab_xi[old, q, 6], tab_xi[old, q, 7]
+    chan, lost, stored_c, e_t, e_r = charge_contact(chan, lost, s, rolling, delta, ncx, ncy, ncz, forces, e_t, e_r)
+    tab_xi[new, c, 6], tab_xi[new, c, 7] = e_t, e_r
+    n_touched = first_touch(touched, n_touched, pid, q >= 0)
+    found |= (1 << q) if q >= 0 else 0
+    return chan, lost, found, stored + stored_c + e_r, n_touched
+
+
+@njit(cache=True, inline="always")
+def some_ended(book, n_old):
+    """Whether a contact of the last step was not found again."""
+    return book[2] != (1 << n_old) - 1
+
+
+@njit(cache=True, inline="always")
+def charge_ended(book, tab_xi, old, n_old):
     """A contact of the last step not found again (bit q of found clear) takes its springs' stored
     energy (slots 6, 7 of its row) with it: to sliding and to rolling friction."""
+    chan, lost, found, stored, n_touched = book
     l0, l1, l2, l3, l4 = lost
     for q in range(n_old):
         e_t = tab_xi[old, q, 6]    # read on every path: see kernel.run_ball on arrays in pieces
@@ -117,7 +152,7 @@ def charge_ended(lost, tab_xi, old, n_old, found):
         if not (found >> q) & 1:
             l2 += e_t
             l3 += e_r
-    return (l0, l1, l2, l3, l4)
+    return chan, (l0, l1, l2, l3, l4), found, stored, n_touched
 
 
 @njit(cache=True, inline="always")
@@ -140,9 +175,10 @@ def off_sheet(was_on_sheet, on_sheet, ke_off, x_off, z_off, mass, inertia, px, p
 
 
 @njit(cache=True)
-def write_ledger(results, b, s, p0, v0, w0, px, py, pz, vx, vy, vz, wx, wy, wz, lost, stored_start, stored,
-                 ke_off, x_off, z_off, n_long, long_length, n_touched):
+def write_ledger(results, b, s, p0, v0, w0, px, py, pz, vx, vy, vz, wx, wy, wz, book, stored_start,
+                 ke_off, x_off, z_off, n_long, long_length):
     """The ledger's fields of the ball's record (zeros in the channels when the ledger is off)."""
+    _, lost, _, stored, n_touched = book
     out = results[b]
     out.kinetic_start = kinetic(s.mass, s.inertia, v0[0], v0[1], v0[2], w0[0], w0[1], w0[2])
     out.kinetic_end = kinetic(s.mass, s.inertia, vx, vy, vz, wx, wy, wz)

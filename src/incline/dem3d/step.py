@@ -17,6 +17,21 @@ from incline.dem3d.layout import MAXC
 
 
 @njit(cache=True, inline="always")
+def run_constants(s):
+    """What a run derives from its Setup once: dt, dt/2, R, 1/m, 1/I, |g|, rolling resistance on, v_stop²,
+    the steps a trapped ball must rest (and be held: 0 for no static hold, which needs the rolling cap;
+    api.setup says why it cannot catch a rolling ball), the largest overlap allowed, and the squared move
+    that rebuilds the neighbour list (half its skin)."""
+    dt = s.dt
+    rolling = s.mu_roll > 0.0
+    rest_need = int(math.ceil(s.t_rest / dt - 1e-9))
+    hold_need = int(math.ceil(s.t_hold / dt - 1e-9)) if (rolling and s.t_hold > 0.0) else 0
+    gnorm = math.sqrt(s.gx * s.gx + s.gy * s.gy + s.gz * s.gz)
+    return (dt, 0.5 * dt, s.R, 1.0 / s.mass, 1.0 / s.inertia, gnorm, rolling, s.v_stop * s.v_stop, rest_need,
+            hold_need, s.overlap_max * s.R, (0.5 * s.skin) ** 2)
+
+
+@njit(cache=True, inline="always")
 def kick(vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz, hdt):
     """Half a step of the accelerations: v + a dt/2, ω + α dt/2."""
     return (vx + hdt * ax, vy + hdt * ay, vz + hdt * az,
@@ -30,9 +45,10 @@ def drift(px, py, pz, hx, hy, hz, dt):
 
 
 @njit(cache=True, inline="always")
-def accelerations(fx, fy, fz, tx, ty, tz, rtx, rty, rtz, inv_m, inv_i, gx, gy, gz):
+def accelerations(total, inv_m, inv_i, gx, gy, gz):
     """The ball's acceleration (contact forces and gravity) and angular acceleration (the contacts'
-    tangential torques plus their rolling torques)."""
+    tangential torques plus their rolling torques); total: add_forces' sums."""
+    fx, fy, fz, tx, ty, tz, rtx, rty, rtz = total
     return (fx * inv_m + gx, fy * inv_m + gy, fz * inv_m + gz,
             (tx + rtx) * inv_i, (ty + rty) * inv_i, (tz + rtz) * inv_i)
 
@@ -127,13 +143,51 @@ def carried_slot(tab_id, old, n_old, pid):
 
 
 @njit(cache=True, inline="always")
-def one_contact(s, rolling, ncx, ncy, ncz, delta, lever, is_new, ux, uy, uz, uwx, uwy, uwz,
-                hx, hy, hz, hwx, hwy, hwz, xx, xy, xz, mx, my, mz, dts):
+def carried_springs(tab_xi, old, q):
+    """The tangential and rolling springs of the last step's contact in slot q; zero for a new contact
+    (q = -1). (The table is read on every path.)"""
+    qq = max(q, 0)
+    xx, xy, xz = tab_xi[old, qq, 0], tab_xi[old, qq, 1], tab_xi[old, qq, 2]
+    mx, my, mz = tab_xi[old, qq, 3], tab_xi[old, qq, 4], tab_xi[old, qq, 5]
+    if q < 0:
+        return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+    return xx, xy, xz, mx, my, mz
+
+
+@njit(cache=True, inline="always")
+def keep_springs(tab_id, tab_xi, new, c, pid, forces):
+    """Contact c's partner and its springs after this step (what one_contact returned), for the next
+    step's carried_slot and carried_springs. (Without rolling resistance the rolling spring stays zero.)"""
+    tab_id[new, c] = pid
+    tab_xi[new, c, 0], tab_xi[new, c, 1], tab_xi[new, c, 2] = forces[6], forces[7], forces[8]
+    tab_xi[new, c, 3], tab_xi[new, c, 4], tab_xi[new, c, 5] = forces[14], forces[15], forces[16]
+
+
+@njit(cache=True, inline="always")
+def no_forces():
+    return 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
+
+
+@njit(cache=True, inline="always")
+def add_forces(total, forces):
+    """The running sums of the contacts' force, tangential torque and rolling torque, plus one contact's."""
+    fx, fy, fz, tx, ty, tz, rtx, rty, rtz = total
+    cfx, cfy, cfz, ctx, cty, ctz, _, _, _, _, _, rmx, rmy, rmz, _, _, _, _, _ = forces
+    return fx + cfx, fy + cfy, fz + cfz, tx + ctx, ty + cty, tz + ctz, rtx + rmx, rty + rmy, rtz + rmz
+
+
+@njit(cache=True, inline="always")
+def one_contact(s, rolling, ncx, ncy, ncz, delta, lever, is_new, u, h, springs, dts):
     """The force and torques of one contact: normal spring-dashpot, tangential spring with its Coulomb
     cap (contact.contact_force), and, with rolling resistance on, the rolling spring with its cap
-    (contact.rolling_torque) at the law's rolling stiffness. Returns force (3), tangential torque (3),
-    tangential spring (3), the normal dashpot's part of F_n, whether the tangential force sits at its
-    cap, rolling torque (3), rolling spring (3), whether it sits at its cap, and its stiffness."""
+    (contact.rolling_torque) at the law's rolling stiffness. u, h: the predicted and half-step velocities
+    (v and ω); springs: the tangential and rolling springs carried over (carried_springs). Returns force
+    (3), tangential torque (3), tangential spring (3), the normal dashpot's part of F_n, whether the
+    tangential force sits at its cap, rolling torque (3), rolling spring (3), whether it sits at its cap,
+    and its stiffness."""
+    ux, uy, uz, uwx, uwy, uwz = u
+    hx, hy, hz, hwx, hwy, hwz = h
+    xx, xy, xz, mx, my, mz = springs
     cfx, cfy, cfz, ctx, cty, ctz, xx, xy, xz, fnd, slid = contact_force(
         ncx, ncy, ncz, delta, is_new, ux, uy, uz, uwx, uwy, uwz, hx, hy, hz,
         hwx, hwy, hwz, xx, xy, xz, s.R, s.k, s.eta, s.kt, s.etat, s.mu, s.law, s.clip, dts)
@@ -152,9 +206,11 @@ def one_contact(s, rolling, ncx, ncy, ncz, delta, lever, is_new, ux, uy, uz, uwx
 
 
 @njit(cache=True, inline="always")
-def mobilised(s, ncx, ncy, ncz, lever, is_new, cfx, cfy, cfz, mx, my, mz):
+def mobilised(s, ncx, ncy, ncz, lever, is_new, forces):
     """Whether a contact breaks the static hold: no load, new, or a spring at (within 1e-9 of) its cap
-    (api.setup says why a ball held by springs below their caps is trapped, not rolling)."""
+    (api.setup says why a ball held by springs below their caps is trapped, not rolling). forces: what
+    one_contact returned."""
+    cfx, cfy, cfz, mx, my, mz = forces[0], forces[1], forces[2], forces[14], forces[15], forces[16]
     near = 1.0 - 1e-9
     fn = cfx * ncx + cfy * ncy + cfz * ncz
     mmax = s.mu_roll * lever * fn
