@@ -100,6 +100,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
                 continue
 
         was_on_sheet = on_sheet
+        # the contacts at the new position: the listed grains, the base, the sheet (its lever 0: no rolling
+        # resistance); the walls' branches stay here, around their writes (docs/kernel.md)
         nn = st.grain_contacts(px, py, pz, R, reduced, nl, lx, ly, lz, lr, lid, cnx, cny, cnz, cdl, cid, clv)
         too_many = nn > MAXC
         nn = min(nn, MAXC)
@@ -139,7 +141,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
                     ev.put_row(events, row, step * dt, px, pid)
         if touched is not None and lg.some_ended(book, n_old):
             book = lg.charge_ended(book, tab_xi, old, n_old)
-        had, cur, n_old, nc = nc, 1 - cur, nn, nn
+        had, cur, n_old, nc = nc, new, nn, nn
         ax, ay, az, alx, aly, alz = st.accelerations(total, inv_m, inv_i, s.gx, s.gy, s.gz)
         if first:    # this evaluation acts over its second half kick only
             first = False
