@@ -42,9 +42,10 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     (the ledger, and the grains it has touched); numba compiles the two cases apart, pruning the
     ledger's pieces when it is off (`touched is not None` is decided at compile time).
     The state lives in scalars and the pieces are inlined (numba's inline="always"). A piece that takes
-    an array touches it on every path or inside a loop, with any other branch around the call: else
-    numba's refcounts of its arguments stay in the step loop, two atomic operations per array per call
-    (measured: the one-contact step at 140 instead of 45 ns; docs/kernel.md, benchmarks/dem3d_refcounts.py).
+    an array touches it on every path, with any branch around the call: else numba's refcounts of its
+    arguments stay in the step loop, two atomic operations per array per call (measured: the one-contact
+    step at 140 instead of 45 ns; docs/kernel.md says which bigger pieces failed this, and
+    benchmarks/dem3d_refcounts.py checks it).
     The neighbour list and a jump's helpers are not inlined: they run once per many steps.
     """
     dt, hdt, R, inv_m, inv_i, gnorm, rolling, vstop2, rest_need, hold_need, omax, rebuild2 = st.run_constants(s)
@@ -146,7 +147,7 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
         if first:    # this evaluation acts over its second half kick only
             first = False
             if touched is not None:
-                stored_start = book[3]
+                stored_start = lg.stored_energy(book)
                 book = lg.charge_half(book, hdt, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz)
             if every > 0 and samples.shape[0] > 0:
                 ev.record(samples, 0, 0.0, px, py, pz, vx, vy, vz, wx, wy, wz)

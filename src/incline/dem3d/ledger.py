@@ -135,6 +135,12 @@ def charge_one(book, touched, tab_xi, old, new, q, c, pid, s, rolling, delta, nc
 
 
 @njit(cache=True, inline="always")
+def stored_energy(book):
+    """The springs' stored energy at the evaluation just charged."""
+    return book[3]
+
+
+@njit(cache=True, inline="always")
 def some_ended(book, n_old):
     """Whether a contact of the last step was not found again."""
     return book[2] != (1 << n_old) - 1
