@@ -26,7 +26,6 @@ import copy
 import math
 
 import numpy as np
-from scipy.optimize import lsq_linear
 
 from incline import config as grid
 from incline.calibration.candidates import set_path
@@ -58,6 +57,7 @@ def step(ds, targets, parameters, bounds, damping=1.0, draw_sd=None):
     row of the map its predicted value at delta and band (a row the map could not resolve for some
     parameter: NaN).
     """
+    from scipy.optimize import lsq_linear  # here, not at the top: the Snakefile imports this module
     rows = list(targets)
     f0, J = jacobian(ds, rows, parameters)
     sigma = np.array([targets[r]["sigma"] for r in rows], dtype=float)

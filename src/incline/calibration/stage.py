@@ -10,23 +10,22 @@ A point runs every condition (D, θ, X_i) its metrics need, once each: a conditi
 come from incline.seeds keyed on (calibration seed, engine, bed, D, θ, X_i), not on the candidate:
 every candidate launches the same balls, so differences between points are the parameters', not the
 draw's (common random numbers).
+The Snakefile imports this module at every start, to plan the points' jobs: xarray, metrics and
+incline.fit (and with them scipy) are imported by the functions that compute, not here (README, "Budgets").
 """
 import json
 import logging
 import math
 
 import numpy as np
-import xarray as xr
 import yaml
 
 from incline import batches, records
 from incline import config as grid
-from incline.fit import auto_L0, exponential_tail, kaplan_meier_median, mean_trapped
 from incline.seeds import batch_seed, stable_key
 from incline.units import si
 
 from . import candidates as cands
-from . import metrics
 
 ENGINE = cands.ENGINE
 METRICS = ("theta_T", "theta_AB", "K")
@@ -123,6 +122,7 @@ def summaries(balls, L0_mm, n_boot, seed, tails=None):
     saves the KDE and the tail fit where no measurement reads them.
     Returns (summary of arrays along the conditions, the α bootstrap replicates per condition).
     """
+    from incline.fit import auto_L0, exponential_tail, kaplan_meier_median, mean_trapped
     L0 = si({"L0_mm": L0_mm})["L0"]
     out = {name: [] for name in ("V_i", "n", "n_trapped", "n_escaped", "n_timeout", "trapped_fraction",
                                  "L_mean", "L_mean_se", "L_star", "L_star_ci_low", "L_star_ci_high", "alpha",
@@ -162,6 +162,7 @@ def measure(name, spec, index, summary, boots):
     spec: the measurement's config entry; its `kind` (default: the name, as for the calibration's
     three metrics) is one of metrics.KINDS. index: condition → position in the summaries.
     """
+    from . import metrics
     kind = spec.get("kind", name)
     at = [index[c] for c in metric_conditions(spec)]
     theta = np.array([float(c[1]) for c in metric_conditions(spec)])
@@ -192,10 +193,6 @@ def measure(name, spec, index, summary, boots):
     raise ValueError(f"unknown measurement kind {kind!r}")
 
 
-def _units(name):
-    return metrics.UNITS[name]
-
-
 def _si(condition):
     return si(dict(zip(("D_mm", "theta_deg", "Xi_cm"), condition, strict=True)))
 
@@ -213,6 +210,7 @@ def simulate(bed, params):
 
 def balls_dataset(runs, summary, metric_config):
     """A point's balls and per-condition statistics along (condition, ball); coords D, θ, X_i."""
+    import xarray as xr
     plan = list(runs)
     n_ball = max(b.sizes["ball"] for b in runs.values())
     stop = np.full((len(plan), n_ball), np.nan)
@@ -240,6 +238,7 @@ def balls_dataset(runs, summary, metric_config):
 
 def run_point(bed, params):
     """The point Dataset: per-condition balls and statistics, the metrics, their terms and the loss."""
+    from . import metrics
     runs = simulate(bed, params)
     summary, boots = summaries(balls_of(runs), params["L0_mm"], params["n_boot"], params["seed"])
     index = {c: i for i, c in enumerate(runs)}
@@ -249,9 +248,10 @@ def run_point(bed, params):
     for name, spec in params["metrics"].items():
         m = measure(name, spec, index, summary, boots)
         values[name] = m.value
-        ds[name] = ((), m.value, {"units": _units(name)})
+        units = metrics.UNITS[name]
+        ds[name] = ((), m.value, {"units": units})
         for end, value in (("low", m.ci[0]), ("high", m.ci[1])):
-            ds[f"{name}_ci_{end}"] = ((), value, {"units": _units(name), "long_name": f"{name}, 95% interval ({end})"})
+            ds[f"{name}_ci_{end}"] = ((), value, {"units": units, "long_name": f"{name}, 95% interval ({end})"})
         if m.reason:
             ds.attrs[f"reason_{name}"] = m.reason
             log.info("%s: %s", name, m.reason)
@@ -273,6 +273,9 @@ def run_point(bed, params):
 
 def gather(points):
     """All point Datasets along `point`, ranked by metrics.rank in a `rank` variable (1 = best)."""
+    import xarray as xr
+
+    from . import metrics
     names = [ds.attrs["point"] for ds in points]
     keep = {"point", "search", "overrides", "roughness_overrides", "bed_settings", "settings", "config_hash"}
     per_point = {k: [ds.attrs[k] for ds in points] for k in keep}

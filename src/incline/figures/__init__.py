@@ -12,8 +12,6 @@ import importlib
 import os
 from pathlib import Path
 
-import matplotlib
-import matplotlib.style
 import yaml
 
 from incline import output
@@ -53,6 +51,8 @@ def read_paper_values(path):
 @contextlib.contextmanager
 def style():
     """Apply the repository's style sheet (and only it) for the duration of the block."""
+    import matplotlib.style  # here, not at the top: the Snakefile imports FIGURES at every start
+
     with matplotlib.rc_context():
         matplotlib.style.use("default")
         matplotlib.style.use(STYLE_PATH)
