@@ -17,27 +17,9 @@ default-resources:
   mem_mb: 1000
   runtime: 30
   cpus_per_task: 1
-# On one node a Slurm job's fixed costs (sbatch, the job's own Snakemake start, the plugin's poll, whose
-# interval grows by 10 s while nothing finishes) exceed a cube's, fit's or figure's seconds of work: the
-# whole chain after the simulations runs as one group job. Group names replace the profile's, so `sims`
-# is repeated here.
+# Inside a group job the plugin runs its jobs one at a time (`--jobs 1`), each as an srun step with its own
+# Snakemake start. The tiny run through this cluster took 224 s with its 15 cubes, fits and figures as one
+# group job (98 s of it that job), 145 s with each a job of its own (AMD EPYC VM, idle, 2026-12-22). So only
+# the simulations are grouped, as in profiles/slurm (a workflow profile's list replaces the profile's).
 groups:
   - simulate=sims
-  - cube=post
-  - fit=post
-  - figure_fig01=post
-  - figure_fig02=post
-  - figure_fig03=post
-  - figure_fig04=post
-  - figure_fig05=post
-  - figure_fig06=post
-  - figure_fig07=post
-  - figure_fig08=post
-  - figure_fig09=post
-  - figure_fig10=post
-  - figure_fig11=post
-  - figure_fig12=post
-  - energy_ledger=post
-  - regime_map=post
-  - scorecard=post
-  - table1=post

@@ -7,7 +7,7 @@ import subprocess
 import pytest
 import xarray as xr
 
-from conftest import planned, snakemake, tiny_copy
+from conftest import SNAKEMAKE, planned, tiny_copy
 
 pytestmark = [pytest.mark.slurm, pytest.mark.slow]
 PROFILE = ("--profile", "profiles/slurm", "--workflow-profile", "profiles/slurm-local")
@@ -31,13 +31,21 @@ def products(root):
     return {p.relative_to(root) for p in (root / "results").rglob("*") if p.is_file() and not p.name.startswith(".")}
 
 
-def test_tiny_workflow_through_slurm_matches_a_local_run(tiny_finished, tmp_path):
+def test_tiny_workflow_through_slurm_matches_a_local_run(request, tmp_path):
     cores = min(2, idle_cpus())
     workdir = tiny_copy(tmp_path / "wf")
-    result = snakemake(workdir, *PROFILE, "--cores", str(cores), timeout=1800)
-    assert "has been submitted with SLURM jobid" in result.output   # sbatch ran them, not the local executor
-    assert products(workdir) == products(tiny_finished)
+    log = tmp_path / "slurm_run.log"
+    # The cluster's run is mostly waiting (sbatch, each job's own Snakemake start, the plugin's polls): the
+    # local run it is compared with (tiny_finished) goes on meanwhile, instead of before it.
+    with open(log, "w") as out, subprocess.Popen(SNAKEMAKE + [*PROFILE, "--cores", str(cores)], cwd=workdir,
+                                                 stdout=out, stderr=subprocess.STDOUT) as run:
+        local = request.getfixturevalue("tiny_finished")
+        returncode = run.wait(timeout=1800)
+    output = log.read_text()
+    assert returncode == 0, f"snakemake through Slurm failed:\n{output[-4000:]}"
+    assert "has been submitted with SLURM jobid" in output   # sbatch ran them, not the local executor
+    assert products(workdir) == products(local)
     for cube in sorted((workdir / "results" / "cubes").glob("*.nc")):
-        ours, local = (xr.load_dataset(root / "results" / "cubes" / cube.name) for root in (workdir, tiny_finished))
-        xr.testing.assert_identical(ours, local)
+        ours, theirs = (xr.load_dataset(root / "results" / "cubes" / cube.name) for root in (workdir, local))
+        xr.testing.assert_identical(ours, theirs)
     assert planned(workdir) == set()
