@@ -21,6 +21,7 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
+import xarray as xr
 
 from incline import config as grid
 from incline.scorecard.tolerances import CALIBRATION_TARGETS, TOLERANCES
@@ -349,7 +350,6 @@ def jacobian_dataset(stored, settings, paper_values):
     settings: the config's sensitivity section, with `steps` ({parameter: {arm: {path: value}}}) and
     `defaults` ({parameter: {path: value at the default point}}) added by the rule.
     """
-    import xarray as xr  # here, not at the top: the Snakefile imports this module at every start
     metric_config = settings["metrics"]
     L0_mm = settings.get("L0_mm", "auto")
     balls = {name: balls_from(ds, metric_config) for name, ds in stored.items()}

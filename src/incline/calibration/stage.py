@@ -10,14 +10,15 @@ A point runs every condition (D, θ, X_i) its metrics need, once each: a conditi
 come from incline.seeds keyed on (calibration seed, engine, bed, D, θ, X_i), not on the candidate:
 every candidate launches the same balls, so differences between points are the parameters', not the
 draw's (common random numbers).
-The Snakefile imports this module at every start, to plan the points' jobs: xarray, metrics and
-incline.fit (and with them scipy) are imported by the functions that compute, not here (README, "Budgets").
+The Snakefile imports this module at every start, to plan the points' jobs: metrics and incline.fit
+(and with them scipy) are imported by the functions that compute, not here (README, "Budgets").
 """
 import json
 import logging
 import math
 
 import numpy as np
+import xarray as xr
 import yaml
 
 from incline import batches, records
@@ -210,7 +211,6 @@ def simulate(bed, params):
 
 def balls_dataset(runs, summary, metric_config):
     """A point's balls and per-condition statistics along (condition, ball); coords D, θ, X_i."""
-    import xarray as xr
     plan = list(runs)
     n_ball = max(b.sizes["ball"] for b in runs.values())
     stop = np.full((len(plan), n_ball), np.nan)
@@ -273,8 +273,6 @@ def run_point(bed, params):
 
 def gather(points):
     """All point Datasets along `point`, ranked by metrics.rank in a `rank` variable (1 = best)."""
-    import xarray as xr
-
     from . import metrics
     names = [ds.attrs["point"] for ds in points]
     keep = {"point", "search", "overrides", "roughness_overrides", "bed_settings", "settings", "config_hash"}
