@@ -2,6 +2,7 @@
 (snakemake-executor-plugin-slurm, every job submitted with sbatch), with the overlay for the one-node
 cluster that tools/slurm-up.sh starts on this machine (no accounting: squeue reports job states)."""
 import shutil
+import signal
 import subprocess
 
 import pytest
@@ -39,8 +40,12 @@ def test_tiny_workflow_through_slurm_matches_a_local_run(request, tmp_path):
     # local run it is compared with (tiny_finished) goes on meanwhile, instead of before it.
     with open(log, "w") as out, subprocess.Popen(SNAKEMAKE + [*PROFILE, "--cores", str(cores)], cwd=workdir,
                                                  stdout=out, stderr=subprocess.STDOUT) as run:
-        local = request.getfixturevalue("tiny_finished")
-        returncode = run.wait(timeout=1800)
+        try:
+            local = request.getfixturevalue("tiny_finished")
+            returncode = run.wait(timeout=1800)
+        finally:
+            if run.poll() is None:   # the local run failed, or the timeout: on SIGINT Snakemake cancels its jobs
+                run.send_signal(signal.SIGINT)
     output = log.read_text()
     assert returncode == 0, f"snakemake through Slurm failed:\n{output[-4000:]}"
     assert "has been submitted with SLURM jobid" in output   # sbatch ran them, not the local executor
