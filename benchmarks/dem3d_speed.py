@@ -209,6 +209,24 @@ def pocket_bed(r=0.5e-3):
     return beds.make_bed(gx, gy, [r, r, r], length=0.02, width=0.01)
 
 
+def reference_points(length):
+    """The sand and md beds, and the reference points on them: (bed name, bed, D, θ, V_i, label, {numerics:
+    Params}) with the default config's physics for the bed, at wave 1's numerics and as configured."""
+    sand = beds.generate(length, 0.02, 0.20e-3, 0.25e-3, 0.8, 1)
+    md = beds.generate(length, 0.02, 0.5e-3, 0.5e-3, 0.8, 2)
+    config = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
+    physics = {}
+    for name in ("sand", "md"):
+        configured = engines.params("dem3d", grid.engine_settings(config, "dem3d", name))
+        # the same physics at the numerics of wave 1: t_c 5e-5 s and the fixed rest window only
+        physics[name] = {"wave-1 numerics": replace(configured, t_c=5e-5, dt=None, t_hold=0.0, t_max=20.0),
+                         "configured": replace(configured, t_max=20.0)}
+    points = [("sand", sand, 2.0e-3, 3.5, launch.speed_from_runup(0.002, 3.5), "X_i=0.2 cm", physics["sand"]),
+              ("sand", sand, 10.3e-3, 2.0, launch.speed_from_runup(0.105, 2.0), "X_i=10.5 cm", physics["sand"]),
+              ("md", md, 5.0e-3, 1.0, 0.30, "V_i=30 cm/s", physics["md"])]
+    return sand, md, points
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--balls", type=int, default=8)
@@ -259,8 +277,7 @@ def main():
         print(f"  with the energy ledger, {label}: {on:7.1f} ns/step   (+{on / steps_off - 1:.0%})")
 
     t0 = time.process_time()
-    sand = beds.generate(args.length, 0.02, 0.20e-3, 0.25e-3, 0.8, 1)
-    md = beds.generate(args.length, 0.02, 0.5e-3, 0.5e-3, 0.8, 2)
+    sand, md, points = reference_points(args.length)
     print(f"# beds: sand {sand.sizes['grain']} grains, md {md.sizes['grain']} grains "
           f"({time.process_time() - t0:.1f} s to generate)")
 
@@ -278,21 +295,10 @@ def main():
         print(f"flight, {label} (bouncing 5 mm high, e=1):    {t / air * 1e9:7.2f} ns per airborne step "
               f"({a['n_contact_steps']} contact steps, {a['n_jumps']} jumps, {air} airborne steps)")
 
-    points = [("sand", sand, 2.0e-3, 3.5, launch.speed_from_runup(0.002, 3.5), "X_i=0.2 cm"),
-              ("sand", sand, 10.3e-3, 2.0, launch.speed_from_runup(0.105, 2.0), "X_i=10.5 cm"),
-              ("md", md, 5.0e-3, 1.0, 0.30, "V_i=30 cm/s")]
-    config = yaml.safe_load((Path(__file__).parents[1] / "config" / "config.yaml").read_text())
-    bed_name = {"sand": "sand", "md": "md"}
-    physics = {}
-    for name in bed_name:
-        configured = engines.params("dem3d", grid.engine_settings(config, "dem3d", name))
-        # the same physics at the numerics of wave 1: t_c 5e-5 s and the fixed rest window only
-        physics[name] = {"wave-1 numerics": replace(configured, t_c=5e-5, dt=None, t_hold=0.0, t_max=20.0),
-                         "configured": replace(configured, t_max=20.0)}
     print("# reference points, the default config's dem3d physics for each bed (sand: rolling resistance):")
     print("# s per ball (CPU), s per simulated ball-second, ns per step, fates")
-    for name, bed, D, theta, V, label in points:
-        for numerics, P in physics[name].items():
+    for name, bed, D, theta, V, label, physics in points:
+        for numerics, P in physics.items():
             dem3d.run_batch(bed, D, theta, V, 1, 0, P)
             t, ds = best(lambda: dem3d.run_batch(bed, D, theta, V, args.balls, 1, P, diagnostics=True), 1)
             n = args.balls

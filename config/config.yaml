@@ -69,6 +69,8 @@ engines:
     t_rest_s: 0.1
     t_hold_s: 0.005      # with rolling resistance: held this long on unmobilised springs is trapped (docs/dissipation.md)
     t_max_s: 20
+    ledger_every: 4      # balls 0, 4, 8, ... of every batch keep the energy ledger (+8% a batch; every ball: +30%,
+                         # benchmarks/README.md), so every cube carries its channels for a quarter of its balls
   bds2d:
     e_n: 0.6
     mu: 0.13
@@ -131,8 +133,8 @@ campaigns:
     theta_deg: [2]
     Xi_cm: [0.5, 1, 2, 4.5, 7.5, 10.5, 13.5, 16.5, 18.5]
     n_balls: 50
-  energy_ledger:     # the energy ledger (beyond the paper): where a ball's energy goes, by channel, at 2 deg;
-    engine: dem3d    # its points are Fig. 8's, whose batches then carry the ledger for both
+  energy_ledger:     # the energy ledger (beyond the paper) for every ball, not a quarter: where a ball's energy
+    engine: dem3d    # goes, by channel, at 2 deg; its points are Fig. 8's, whose batches then carry it for both
     bed: sand
     D_mm: [2, 3, 4.7, 6.3, 7.1, 10.3]
     theta_deg: [2]

@@ -1,6 +1,6 @@
 """The pipeline's config, read as plain dicts: checks the schema cannot express, and the grid.
 
-Public: ConfigError, check, fmt, bed_file, campaign_points, trace_points, wants_ledger, batch_size,
+Public: ConfigError, check, fmt, bed_file, campaign_points, trace_points, wants_ledger, ledger_every, batch_size,
 batches_per_job, point_batches, batch_count, bed_geometry, engine_settings.
 Points are tuples of canonical strings (D in mm, θ in degrees, X_i in cm), exactly as they appear
 in result paths, so the Snakemake rules and the library agree on every file name.
@@ -272,6 +272,13 @@ def wants_ledger(config, engine, bed, point):
                for name, campaign in config["campaigns"].items())
 
 
+def ledger_every(config, engine):
+    """The energy ledger's sample in every batch of an engine: balls 0, k, 2k, ... keep it (k =
+    `ledger_every`; 0, and every engine but dem3d: none). A batch setting, not physics: it changes no
+    trajectory, so the traces and the calibration run without it."""
+    return config["engines"][engine].get("ledger_every", 0)
+
+
 def batch_size(config, engine):
     """Balls per batch file of an engine: its own `batch_size` (a cheap engine wants big batches, so the
     number of jobs stays small), else the global one."""
@@ -316,7 +323,7 @@ def engine_settings(config, engine, bed=None):
     the bed's own contact properties (`beds.<bed>.contact`) overriding the engine's: the glued sand and
     the MD's plane of 1 mm grains are different materials."""
     settings = {key: value for key, value in config["engines"][engine].items()
-                if key not in ("batch_size", "batches_per_job")}
+                if key not in ("batch_size", "batches_per_job", "ledger_every")}
     if bed is not None:
         settings.update(config["beds"][bed].get("contact", {}))
     return settings

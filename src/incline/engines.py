@@ -47,6 +47,7 @@ def params(engine, settings):
             roll_spring=settings.get("roll_spring", dem3d.Params.roll_spring),
             roll_stiffness=settings.get("roll_stiffness", dem3d.Params.roll_stiffness),
             ledger=bool(settings.get("ledger", dem3d.Params.ledger)),
+            ledger_every=int(settings.get("ledger_every", dem3d.Params.ledger_every)),
         )
     if engine == "bds2d":
         return bds2d.Params(e_n=settings["e_n"], mu=settings["mu"], g=settings.get("g_m_s2", constants.G),
@@ -89,9 +90,9 @@ _WARM_UP_SETTINGS = {
 
 
 def warm_up(engine):
-    """Compile, or load from numba's cache, every kernel a job of `engine` calls (dem3d: a batch with
-    and without the energy ledger, and a trace), each on one ball over three grains; returns the
-    variants run. Run once before the jobs, it spares jobs that start together each compiling the
+    """Compile, or load from numba's cache, every kernel a job of `engine` calls (dem3d: a batch of
+    two balls, one keeping the energy ledger, and a trace), over three grains; returns the variants
+    run. Run once before the jobs, it spares jobs that start together each compiling the
     same kernel (~30 CPU-s apiece on an empty cache)."""
     from incline import beds
 
@@ -102,7 +103,6 @@ def warm_up(engine):
     if engine == "bds2d":
         run_batch(engine, bed, 2e-3, 3.5, 0.02, 1, seed, settings)
         return ["batch"]
-    for ledger in (False, True):
-        run_batch(engine, bed, 2e-3, 3.5, 0.02, 1, seed, {**settings, "ledger": ledger})
+    run_batch(engine, bed, 2e-3, 3.5, 0.02, 2, seed, {**settings, "ledger_every": 2})
     trace(engine, bed, 2e-3, 3.5, 0.02, settings, t_max=0.01, sample_dt=1e-3)
-    return ["batch", "batch with the ledger", "trace"]
+    return ["batch, with and without the ledger", "trace"]

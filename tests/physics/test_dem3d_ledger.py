@@ -128,13 +128,20 @@ def test_the_residual_is_the_integrators_error(mu_roll, order):
 
 
 def test_the_ledger_leaves_the_trajectories_bit_for_bit(sand):
-    """The ledger only books: with it on or off every ball ends at exactly the same place and time."""
-    runs = [dem3d.run_batch(sand, 3e-3, 3.0, 0.15, 4, 9, dem3d.Params(e_n=0.3, mu_roll=0.04, t_c=1e-4,
-                                                                          t_max=5.0, ledger=ledger))
-            for ledger in (False, True)]
+    """The ledger only books: with it off, on every ball, or on a sample (ledger_every = 2: balls 0 and
+    2 of 4) every ball ends at exactly the same place and time; a sampled ball's ledger is, bit for
+    bit, the one it keeps when every ball keeps it, and the others' is NaN."""
+    def run(**ledger):
+        return dem3d.run_batch(sand, 3e-3, 3.0, 0.15, 4, 9, dem3d.Params(e_n=0.3, mu_roll=0.04, t_c=1e-4,
+                                                                         t_max=5.0, **ledger))
+    off, every, sample = run(), run(ledger=True), run(ledger_every=2)
     for name in ("stop_distance", "stop_time", "status", "n_collisions"):
-        np.testing.assert_array_equal(runs[0][name].values, runs[1][name].values)
-    assert "loss_sliding" not in runs[0] and "loss_sliding" in runs[1]
+        np.testing.assert_array_equal(off[name].values, every[name].values)
+        np.testing.assert_array_equal(off[name].values, sample[name].values)
+    assert "loss_sliding" not in off and "loss_sliding" in every
+    for name in dem3d.api.LEDGER:
+        np.testing.assert_array_equal(sample[name].values[[0, 2]], every[name].values[[0, 2]])
+        assert np.isnan(sample[name].values[[1, 3]]).all()
 
 
 def test_flight_statistics_count_only_flights_over_a_grain_spacing():

@@ -105,6 +105,16 @@ def test_dem3d_restitution_reruns_every_dem3d_batch_and_no_bds2d_batch(tree):
     assert planned(tree) == expected | trace_jobs(config) | downstream(config, campaigns, traces=True)
 
 
+def test_the_ledgers_sample_reruns_every_dem3d_batch_and_no_trace(tree):
+    """engines.dem3d.ledger_every is a batch setting: it changes what a batch books, never a trajectory."""
+    config = read_config(tree)
+    config["engines"]["dem3d"]["ledger_every"] = 3
+    write_config(tree, config)
+    campaigns = dem3d_campaigns(config)
+    expected = set().union(*(batch_outputs(config, c) for c in campaigns))
+    assert planned(tree) == expected | downstream(config, campaigns)
+
+
 def test_editing_a_bed_reruns_that_bed_and_what_stands_on_it(tree):
     config = read_config(tree)
     config["beds"]["sand"]["height_jitter_mm"] = 0.05

@@ -8,7 +8,7 @@ beds:   # test strips: barrier_balls below the experiment's 20 keeps them small
 
 engines:
   dem3d: {e_n: 0.6, mu: 0.13, t_c_s: 5.0e-5, dt_per_t_c: 0.02, contact_law: linear, clip_normal_force: true,
-          v_stop_cm_s: 0.5, t_rest_s: 0.02, t_max_s: 1.0}
+          v_stop_cm_s: 0.5, t_rest_s: 0.02, t_max_s: 1.0, ledger_every: 2}
   bds2d: {e_n: 0.6, mu: 0.13}
 
 campaigns:

@@ -53,7 +53,10 @@ rule simulate:
         },
         settings=lambda w: plain(
             grid.engine_settings(config, w.engine, w.bed)
-            | {"ledger": grid.wants_ledger(config, w.engine, w.bed, (w.D, w.theta, w.Xi))}
+            | {
+                "ledger": grid.wants_ledger(config, w.engine, w.bed, (w.D, w.theta, w.Xi)),
+                "ledger_every": grid.ledger_every(config, w.engine),
+            }
         ),
         batch_size=lambda w: grid.batch_size(config, w.engine),
         seed=config["seed"],

@@ -99,6 +99,8 @@ properties:
                            description: "a factor on the convention's rolling stiffness"}
           batch_size: {type: integer, minimum: 1, description: "balls per batch for this engine"}
           batches_per_job: {type: integer, minimum: 1, description: "batches per simulation job for this engine"}
+          ledger_every: {type: integer, minimum: 0, default: 0,
+                         description: "balls 0, k, 2k, ... of every batch keep the energy ledger (k; 0: none)"}
       bds2d:
         type: object
         additionalProperties: false

@@ -99,8 +99,21 @@ LOSSES = ("loss_normal_dashpot", "loss_tangential_dashpot", "loss_sliding", "los
           "loss_rolling_dashpot")
 
 
+def ledger_balls(n_balls, params):
+    """Which balls of a batch keep the energy ledger: all with params.ledger, else balls 0, k, 2k, ...
+    for k = params.ledger_every (none for 0). Launch positions are random, so a fixed choice of
+    indices is a random sample, and the ledger never changes a trajectory."""
+    if params.ledger:
+        return np.ones(n_balls, dtype=np.bool_)
+    carries = np.zeros(n_balls, dtype=np.bool_)
+    if params.ledger_every > 0:
+        carries[::params.ledger_every] = True
+    return carries
+
+
 def _ledger(res, s, bed):
-    """The ledger's per-ball arrays from the kernel's records."""
+    """The ledger's per-ball arrays from the kernel's records (every value a float: NaN marks a ball
+    that did not keep the ledger)."""
     out = {name: res[name].astype(np.float64) for name in LEDGER if name in res.dtype.names}
     out["gravity_work_bed"] = s.mass * (s.gx * (res["x"] - res["x_off_sheet"]) + s.gz * (res["z"] - res["z_off_sheet"]))
     out["energy_residual"] = (out["kinetic_start"] + out["elastic_start"] + out["gravity_work"] - out["kinetic_end"]
@@ -108,7 +121,7 @@ def _ledger(res, s, bed):
     path = res["x"] - res["x_off_sheet"]
     spacing = flight_threshold(bed, s.R)
     with np.errstate(invalid="ignore", divide="ignore"):
-        out["n_flights_long"] = res["n_flights_long"].astype(np.int32)
+        out["n_flights_long"] = res["n_flights_long"].astype(np.float64)
         out["flight_length_mean"] = np.where(res["n_flights_long"] > 0, res["flight_long_length"]
                                              / np.maximum(res["n_flights_long"], 1) / spacing, 0.0)
         out["flight_share"] = np.where(path > 0, res["flight_long_length"] / np.where(path > 0, path, 1.0), 0.0)
@@ -239,10 +252,11 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
 
     seed: int or numpy.random.SeedSequence. Balls are independent (numba prange over balls), so the
     result is bit-identical whatever the chunk size or thread count. progress(n_done, n_total) is
-    called after each chunk. With diagnostics, step counts per ball are added (n_contact_steps, ...; and,
-    with the ledger on, n_contact_evaluations and n_listed_evaluations: contacts and listed grains summed
-    over the force evaluations; two counters in the step without the ledger cost more than they tell:
-    benchmarks/README.md, issue 25).
+    called after each chunk. The balls of ledger_balls (params.ledger: all; params.ledger_every: a
+    sample) carry the energy ledger of LEDGER, NaN at the others. With diagnostics, step counts per
+    ball are added (n_contact_steps, ...; and, for the balls keeping the ledger, n_contact_evaluations
+    and n_listed_evaluations: contacts and listed grains summed over the force evaluations; two
+    counters in the step without the ledger cost more than they tell: benchmarks/README.md, issue 25).
     """
     params = params or Params()
     n_balls = int(n_balls)
@@ -256,13 +270,14 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
     grid, s = setup(bed, D, theta_deg, params, params.t_max, 0, True, jumps)
     p0, v0, w0 = _launch_arrays(bed, D, theta_deg, V_i, ys, params)
     res = np.zeros(n_balls, dtype=layout.RESULT)
+    carries = ledger_balls(n_balls, params)
     if chunk is None:
         chunk = max(1, -(-n_balls // 5))
     done = 0
     while done < n_balls:
         sl = slice(done, min(n_balls, done + chunk))
         kernel.run_many(p0[sl], v0[sl], w0[sl], s, grid["x"], grid["y"], grid["z"], grid["r"], grid["id"],
-                        grid["start"], res[sl], int(bed.sizes["grain"]) if params.ledger else None)
+                        grid["start"], res[sl], int(bed.sizes["grain"]), carries[sl])
         done = sl.stop
         if progress is not None:
             progress(done, n_balls)
@@ -284,10 +299,10 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
                                          V_i=float(V_i), dt=dt, t_c=params.t_c),
                               error_reason=reasons)
     ds["y_start"] = ("ball", ys, {"units": "m", "long_name": "lateral launch position"})
-    if params.ledger:
+    if carries.any():
         for name, values in _ledger(res, s, bed).items():
             units, long_name = LEDGER[name]
-            ds[name] = ("ball", values, {"units": units, "long_name": long_name})
+            ds[name] = ("ball", np.where(carries, values, np.nan), {"units": units, "long_name": long_name})
     if diagnostics:
         for name, field in (("n_contact_steps", "contact_steps"), ("n_free_steps", "free_steps"),
                             ("n_jumps", "jumps"), ("n_jumped_steps", "jumped_steps"),

@@ -35,8 +35,10 @@ class Params:
     roll_spring: str = "ai2011"  # rolling stiffness k_r: "ai2011" (2.25 μ_r² lever² k_n, with the dashpot above)
                                  # or "epsd2" (LIGGGHTS: k_t lever², no dashpot); see contact.rolling_constants
     roll_stiffness: float = 1.0  # a factor on the convention's k_r (as LIGGGHTS epsd3's coefficient)
-    ledger: bool = False         # integrate the per-ball energy ledger and flight statistics (dem3d/ledger.py);
-                                 # off by default: +25–45% per contact step (benchmarks/README.md, issue 25)
+    ledger: bool = False         # integrate the per-ball energy ledger and flight statistics (dem3d/ledger.py)
+                                 # for every ball: +25–45% per contact step (benchmarks/README.md, issue 25)
+    ledger_every: int = 0        # and, in a batch, for balls 0, k, 2k, ... (k = ledger_every; 0 = none): a
+                                 # sample that costs 1/k of that (api.ledger_balls)
 
     def __post_init__(self):
         def need(ok, field, what):
@@ -75,6 +77,8 @@ class Params:
         need(isinstance(self.clip_normal, (bool, np.bool_)), "clip_normal", "must be a bool")
         need(isinstance(self.tangential_damping, (bool, np.bool_)), "tangential_damping", "must be a bool")
         need(isinstance(self.ledger, (bool, np.bool_)), "ledger", "must be a bool")
+        need(isinstance(self.ledger_every, (int, np.integer)) and not isinstance(self.ledger_every, bool)
+             and self.ledger_every >= 0, "ledger_every", "must be an integer >= 0 (0 = no sample)")
 
     @property
     def time_step(self):

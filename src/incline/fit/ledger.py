@@ -1,11 +1,11 @@
 """Energy lost per length, by channel, from a cube that carries dem3d's energy ledger.
 
 Public: CHANNELS, ball_mass, ledger_rates, ledger_rates_between, K_between, dissipation_of_K.
-Every rate is pooled over the trapped balls of a point: Σ loss / Σ L (J m-1), L the stop_distance (from
-the sheet's edge, where the ledger starts), so a ball that stops within a grain weighs by its short path
-instead of dividing a small loss by a smaller length. Between two run-ups the rate is the increment
-(⟨loss⟩₂ − ⟨loss⟩₁) / (L̃₂ − L̃₁): the dissipation along the stretch a faster ball adds, the part that K
-(paper eq. dD, a slope between run-ups) measures. SI throughout; θ in degrees.
+Every rate is pooled over the trapped balls of a point that kept the ledger: Σ loss / Σ L (J m-1), L
+the stop_distance (from the sheet's edge, where the ledger starts), so a ball that stops within a grain
+weighs by its short path instead of dividing a small loss by a smaller length. Between two run-ups the
+rate is the increment (⟨loss⟩₂ − ⟨loss⟩₁) / (L̃₂ − L̃₁): the dissipation along the stretch a faster ball
+adds, the part that K (paper eq. dD, a slope between run-ups) measures. SI throughout; θ in degrees.
 """
 import numpy as np
 import xarray as xr
@@ -27,8 +27,11 @@ def ball_mass(D):
 
 
 def _trapped_sums(cube):
-    """Per point: trapped balls, Σ L, Σ of each channel, the residual, and the flights' path-weighted sums."""
+    """Per point: trapped balls, Σ L, Σ of each channel, the residual, and the flights' path-weighted sums,
+    over the balls that kept the ledger (a batch may keep it for a sample of its balls only)."""
     trapped = (cube["status"] == TRAPPED) & np.isfinite(cube["stop_distance"])
+    if "kinetic_start" in cube:
+        trapped = trapped & np.isfinite(cube["kinetic_start"])
     L = cube["stop_distance"].where(trapped)
     sums = {"n_trapped": trapped.sum("ball"), "L": L.sum("ball", min_count=1)}
     for name in CHANNELS + ("energy_residual",):
@@ -86,7 +89,8 @@ def ledger_rates_between(cube, Xi_low, Xi_high):
 
 def K_between(cube, Xi_low, Xi_high):
     """K (m s-2) from two run-ups as the paper reads it off Fig. 7's line: (V₂² − V₁²) / 2 (L̃₂ − L̃₁),
-    per (D, theta); V the cube's V_i (else from the run-up), L̃ the mean over trapped balls."""
+    per (D, theta); V the cube's V_i (else from the run-up), L̃ the mean over the trapped balls that kept
+    the ledger (the balls whose losses the rates pool)."""
     pair = cube.sel(Xi=[Xi_low, Xi_high], method="nearest")
     L = ledger_rates(pair)["L_mean"]
     if "V_i" in pair:
