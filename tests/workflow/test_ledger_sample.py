@@ -12,7 +12,7 @@ BATCH = "results/sims/dem3d/sand/D2/theta3.5/Xi0.2/batch0.nc"
 
 def test_every_dem3d_batch_and_its_cube_carry_the_ledger_for_the_sample(tiny_finished):
     every = read_config(tiny_finished)["engines"]["dem3d"]["ledger_every"]
-    batch = xr.load_dataset(tiny_finished / BATCH)
+    batch = xr.load_dataset(tiny_finished / BATCH).squeeze(("D", "theta", "Xi"))
     kept = np.arange(batch.sizes["ball"]) % every == 0
     for name in ("loss_sliding", "kinetic_start", "energy_residual", "n_flights_long"):
         np.testing.assert_array_equal(np.isfinite(batch[name].values), kept, err_msg=name)
