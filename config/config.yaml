@@ -183,7 +183,8 @@ figures:   # options (e.g. bins) override the figure module's defaults
   fig11: {traces: md_runs}
   fig12: {traces: md_runs}
   table1: {campaign: speed_means}
-  energy_ledger: {campaign: energy_ledger}   # (beyond the paper) energy lost per cm by channel vs D; needs a ledger campaign
+  energy_ledger: {campaign: energy_ledger}   # (beyond the paper) energy lost per cm by channel vs D; any dem3d
+                                             # campaign (a quarter of its balls keep the ledger), here one whose every ball does
   # (beyond the paper) single runs on the sand bed, from above and from the side: where small balls are caught
   single_runs: {traces: sand_D2_theta2, extra_traces: [sand_D10_theta2, sand_D2_theta3p5], bed: sand}
 

@@ -168,7 +168,7 @@ def plot(cube, paper=None, theta=None, Xi_cm=(0.5, 4.5, 16.5), K_Xi_cm=(4.5, 16.
         ax_J.set_xlabel("D (mm)", labelpad=1)
         if not has_ledger:
             for ax in (ax_J, ax_m):
-                no_data(ax, "no energy ledger in this cube\n(campaigns.<name>.ledger: true)")
+                no_data(ax, "no energy ledger in this cube\n(engines.dem3d.ledger_every, or a campaign's ledger: true)")
             continue
         if Xi is None:
             rates = ledger.ledger_rates_between(point, pair[0], pair[1]).isel(theta=0)
