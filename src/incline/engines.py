@@ -90,9 +90,9 @@ _WARM_UP_SETTINGS = {
 
 
 def warm_up(engine):
-    """Compile, or load from numba's cache, every kernel a job of `engine` calls (dem3d: a batch of
-    two balls, one keeping the energy ledger, and a trace), over three grains; returns the variants
-    run. Run once before the jobs, it spares jobs that start together each compiling the
+    """Compile, or load from numba's cache, every kernel a job of `engine` calls (dem3d: a batch of two
+    balls without the energy ledger, one with it kept by one ball, and a trace), over three grains;
+    returns the variants run. Run once before the jobs, it spares jobs that start together each compiling the
     same kernel (~30 CPU-s apiece on an empty cache)."""
     from incline import beds
 
@@ -103,6 +103,7 @@ def warm_up(engine):
     if engine == "bds2d":
         run_batch(engine, bed, 2e-3, 3.5, 0.02, 1, seed, settings)
         return ["batch"]
-    run_batch(engine, bed, 2e-3, 3.5, 0.02, 2, seed, {**settings, "ledger_every": 2})
+    for every in (0, 2):
+        run_batch(engine, bed, 2e-3, 3.5, 0.02, 2, seed, {**settings, "ledger_every": every})
     trace(engine, bed, 2e-3, 3.5, 0.02, settings, t_max=0.01, sample_dt=1e-3)
-    return ["batch, with and without the ledger", "trace"]
+    return ["batch", "batch with the ledger's sample", "trace"]

@@ -271,13 +271,14 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
     p0, v0, w0 = _launch_arrays(bed, D, theta_deg, V_i, ys, params)
     res = np.zeros(n_balls, dtype=layout.RESULT)
     carries = ledger_balls(n_balls, params)
+    keep = carries.any()
     if chunk is None:
         chunk = max(1, -(-n_balls // 5))
     done = 0
     while done < n_balls:
         sl = slice(done, min(n_balls, done + chunk))
         kernel.run_many(p0[sl], v0[sl], w0[sl], s, grid["x"], grid["y"], grid["z"], grid["r"], grid["id"],
-                        grid["start"], res[sl], int(bed.sizes["grain"]), carries[sl])
+                        grid["start"], res[sl], int(bed.sizes["grain"]), carries[sl] if keep else None)
         done = sl.stop
         if progress is not None:
             progress(done, n_balls)
@@ -299,7 +300,7 @@ def run_batch(bed, D, theta_deg, V_i, n_balls, seed, params=None, progress=None,
                                          V_i=float(V_i), dt=dt, t_c=params.t_c),
                               error_reason=reasons)
     ds["y_start"] = ("ball", ys, {"units": "m", "long_name": "lateral launch position"})
-    if carries.any():
+    if keep:
         for name, values in _ledger(res, s, bed).items():
             units, long_name = LEDGER[name]
             ds[name] = ("ball", np.where(carries, values, np.nan), {"units": units, "long_name": long_name})

@@ -187,13 +187,17 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
 @njit(cache=True, parallel=True)
 def run_many(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, results, n_grains, carries):
     """Independent balls in parallel; each writes only its own record, so thread count cannot matter.
-    carries[b]: ball b keeps the energy ledger (over the bed's n_grains grains); the others run the
-    kernel compiled without it, and both give the same trajectory to the bit."""
+    carries: None (no ball keeps the energy ledger) or a bool per ball: ball b keeps it (over the bed's
+    n_grains grains), and the others run the kernel compiled without it; both give the same trajectory
+    to the bit. numba compiles the None case apart, without the ledger's kernel (half the compile time)."""
     for b in prange(p0.shape[0]):
         samples = np.empty((0, 10))
         events = np.empty((0, 3))
         flights = np.empty((0, 3))
-        if carries[b]:
+        if carries is None:
+            run_ball(p0[b], v0[b], w0[b], s, gx, gy, gz, gr, gid, cell_start, samples, events, flights,
+                     results, b, None)
+        elif carries[b]:
             run_ball(p0[b], v0[b], w0[b], s, gx, gy, gz, gr, gid, cell_start, samples, events, flights,
                      results, b, np.zeros(max(1, n_grains), dtype=np.bool_))
         else:
