@@ -1,6 +1,6 @@
 """The pipeline's config, read as plain dicts: checks the schema cannot express, and the grid.
 
-Public: ConfigError, check, fmt, bed_file, campaign_points, trace_points, wants_ledger, ledger_every, batch_size,
+Public: ConfigError, check, fmt, bed_file, campaign_points, trace_points, ledger_points, ledger_every, batch_size,
 batches_per_job, point_batches, batch_count, bed_geometry, engine_settings.
 Points are tuples of canonical strings (D in mm, θ in degrees, X_i in cm), exactly as they appear
 in result paths, so the Snakemake rules and the library agree on every file name.
@@ -265,11 +265,12 @@ def campaign_points(config, name):
             for Xi in runups_cm(campaign, theta, g)]
 
 
-def wants_ledger(config, engine, bed, point):
-    """Whether a point's batches carry the energy ledger: when any campaign holding the point asks."""
-    return any(campaign.get("ledger", False) and (campaign["engine"], campaign["bed"]) == (engine, bed)
-               and tuple(point) in campaign_points(config, name)
-               for name, campaign in config["campaigns"].items())
+def ledger_points(config):
+    """{(engine, bed, D, theta, Xi)}: the points whose batches keep the energy ledger for every ball, those
+    of a campaign that asks (`ledger: true`). A set built once: Snakemake evaluates each waiting job's
+    params at every scheduling pass, several a second."""
+    return {(campaign["engine"], campaign["bed"], *point) for name, campaign in config["campaigns"].items()
+            if campaign.get("ledger", False) for point in campaign_points(config, name)}
 
 
 def ledger_every(config, engine):

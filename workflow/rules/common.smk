@@ -84,6 +84,7 @@ def bed_settings(w):
 
 
 POINT_BATCHES = grid.point_batches(config)
+LEDGER_POINTS = grid.ledger_points(config)
 
 
 def batch_paths(name):

@@ -54,7 +54,7 @@ rule simulate:
         settings=lambda w: plain(
             grid.engine_settings(config, w.engine, w.bed)
             | {
-                "ledger": grid.wants_ledger(config, w.engine, w.bed, (w.D, w.theta, w.Xi)),
+                "ledger": (w.engine, w.bed, w.D, w.theta, w.Xi) in LEDGER_POINTS,
                 "ledger_every": grid.ledger_every(config, w.engine),
             }
         ),
