@@ -92,8 +92,8 @@ _WARM_UP_SETTINGS = {
 def warm_up(engine):
     """Compile, or load from numba's cache, every kernel a job of `engine` calls (dem3d: a batch of two
     balls without the energy ledger, one with it kept by one ball, and a trace), over three grains;
-    returns the variants run. Run once before the jobs, it spares jobs that start together each compiling the
-    same kernel (~30 CPU-s apiece on an empty cache)."""
+    returns the variants run. Run once before the jobs, it spares jobs that start together each
+    compiling the same kernel (~30 CPU-s apiece on an empty cache)."""
     from incline import beds
 
     settings = _WARM_UP_SETTINGS[engine]

@@ -10,11 +10,10 @@ DEFAULT = yaml.safe_load((Path(__file__).parents[2] / "config" / "config.yaml").
 
 
 def test_ledger_points_are_the_points_of_the_campaigns_that_ask():
-    asking = [name for name, c in DEFAULT["campaigns"].items() if c.get("ledger")]
-    expected = {(DEFAULT["campaigns"][name]["engine"], DEFAULT["campaigns"][name]["bed"], *point)
-                for name in asking for point in grid.campaign_points(DEFAULT, name)}
-    assert asking and grid.ledger_points(DEFAULT) == expected
-    assert ("dem3d", "sand", "2", "2", "0.5") in expected and ("dem3d", "sand", "2", "2", "1") not in expected
+    """Only energy_ledger asks (`ledger: true`): its points, Fig. 8's at three run-ups, and no other."""
+    points = grid.ledger_points(DEFAULT)
+    assert points == {("dem3d", "sand", *point) for point in grid.campaign_points(DEFAULT, "energy_ledger")}
+    assert ("dem3d", "sand", "2", "2", "0.5") in points and ("dem3d", "sand", "2", "2", "1") not in points
 
 
 def test_the_sample_is_a_batch_setting_of_dem3d_only():
