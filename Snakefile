@@ -3,6 +3,7 @@
 configfile: "config/config.yaml"
 
 
+include: "workflow/rules/scheduler.smk"
 include: "workflow/rules/common.smk"
 include: "workflow/rules/beds.smk"
 include: "workflow/rules/simulate.smk"
