@@ -267,8 +267,8 @@ def campaign_points(config, name):
 
 def ledger_points(config):
     """{(engine, bed, D, theta, Xi)}: the points whose batches keep the energy ledger for every ball, those
-    of a campaign that asks (`ledger: true`). A set built once: Snakemake evaluates each waiting job's
-    params at every scheduling pass, several a second."""
+    of a campaign that asks (`ledger: true`). A set built once, so that each simulate job's params look
+    their point up instead of expanding every campaign's points again."""
     return {(campaign["engine"], campaign["bed"], *point) for name, campaign in config["campaigns"].items()
             if campaign.get("ledger", False) for point in campaign_points(config, name)}
 

@@ -3,6 +3,7 @@
 Snakemake 9.27 arms a new 1-s re-scheduling timer at the end of every pass that leaves jobs waiting, so
 after N finished jobs N timer chains run side by side (benchmarks/README.md, "Snakemake's own process").
 """
+import re
 import runpy
 import threading
 from pathlib import Path
@@ -22,6 +23,11 @@ def patched(monkeypatch):
 
 def pending_timers():
     return [t for t in threading.enumerate() if isinstance(t, threading.Timer) and t.is_alive()]
+
+
+def test_the_snakefile_includes_it_before_any_other_rule_file():
+    includes = re.findall(r'^include: "(.+)"$', (RULE_FILE.parents[2] / "Snakefile").read_text(), re.M)
+    assert includes[0] == "workflow/rules/scheduler.smk"
 
 
 def test_the_pinned_snakemake_takes_the_patch(monkeypatch):

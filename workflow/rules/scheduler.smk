@@ -15,6 +15,8 @@ import threading
 
 from snakemake.scheduling import job_scheduler
 
+SCHEDULER_WAKEUP_LOCK = threading.Lock()
+
 
 def single_pending_reevaluation(scheduler, delay):
     """Arm a daemon timer that wakes `scheduler` after `delay` s, unless one is already pending."""
@@ -33,6 +35,5 @@ def single_pending_reevaluation(scheduler, delay):
     timer.start()
 
 
-SCHEDULER_WAKEUP_LOCK = threading.Lock()
 if hasattr(job_scheduler.JobScheduler, "_schedule_reevalutation"):
     job_scheduler.JobScheduler._schedule_reevalutation = single_pending_reevaluation
