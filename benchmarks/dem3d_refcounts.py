@@ -24,9 +24,9 @@ for sig in kernel.run_ball.signatures:
     ir = kernel.run_ball.inspect_llvm(sig)
     body = re.search(r"define [^\\n]*run_ball[^\\n]*\\{\\n(.*?)\\n\\}\\n", ir, re.S).group(1)
     found = []
-    for block in re.split(r"\\n(?=[\\w.$\\"-]+:)", body):
+    for block in re.split(r"\\n(?=[\\w.$\\"-]+:)", body)[1:]:   # past the entry (LLVM may rename it)
         label = block.split(":", 1)[0]
-        if label != "entry" and "NRT_incref" in block:
+        if "NRT_incref" in block:
             found.append(f"{label}: " + ", ".join(re.findall(r"NRT_incref\\(ptr[^%]*%([\\w.]+)", block)))
     ledger = "none" not in str(sig[-1]).lower()
     print(f"run_ball, ledger {'on' if ledger else 'off'}: {len(found)} block(s) with NRT_incref past the entry")

@@ -8,9 +8,9 @@ import math
 
 from numba import njit
 
-from incline.dem3d.events import record
+from incline.dem3d import events as ev
 from incline.dem3d.grid import surface_gap
-from incline.dem3d.layout import NEVER
+from incline.dem3d.layout import ERR_NONE, NEVER
 
 
 @njit(cache=True)
@@ -76,10 +76,10 @@ def sample_flight(samples, n_s, next_sample, every, step, nj, s, px, py, pz, vx,
     not depend on them, so a trace follows the same trajectory as a batch."""
     while every > 0 and n_s < samples.shape[0] and next_sample <= step + nj:
         tau = (next_sample - step) * s.dt
-        record(samples, n_s, next_sample * s.dt,
-               px + vx * tau + 0.5 * s.gx * tau * tau, py + vy * tau + 0.5 * s.gy * tau * tau,
-               pz + vz * tau + 0.5 * s.gz * tau * tau, vx + s.gx * tau, vy + s.gy * tau, vz + s.gz * tau,
-               wx, wy, wz)
+        ev.record(samples, n_s, next_sample * s.dt,
+                  (px + vx * tau + 0.5 * s.gx * tau * tau, py + vy * tau + 0.5 * s.gy * tau * tau,
+                   pz + vz * tau + 0.5 * s.gz * tau * tau),
+                  (vx + s.gx * tau, vy + s.gy * tau, vz + s.gz * tau, wx, wy, wz))
         n_s += 1
         next_sample += every
     return n_s, next_sample
@@ -90,3 +90,22 @@ def parabola(px, py, pz, vx, vy, vz, gx, gy, gz, tj):
     """The centre and velocity after flying tj under gravity alone."""
     return (px + (vx * tj + 0.5 * gx * tj * tj), py + (vy * tj + 0.5 * gy * tj * tj),
             pz + (vz * tj + 0.5 * gz * tj * tj), vx + gx * tj, vy + gy * tj, vz + gz * tj)
+
+
+@njit(cache=True)
+def fly(s, gnorm, every, step, pos, vel, at, nl, lx, ly, lz, lr, tally, rows, rest, samples):
+    """A step without contact: the flight jumped whole along its parabola if no contact is possible for
+    two steps or more (samples inside it read off the parabola), else nothing done. Not inlined: it runs
+    in free steps only. Returns (jumped, pos, vel, step, tally, rows, rest, status, err)."""
+    px, py, pz = pos
+    vx, vy, vz, wx, wy, wz = vel
+    nj = jump_length(px, py, pz, vx, vy, vz, at[0], at[1], at[2], s, gnorm, nl, lx, ly, lz, lr, s.n_max - step)
+    if nj < 2:
+        return False, pos, vel, step, tally, rows, rest, -1, ERR_NONE
+    n_s, next_sample = sample_flight(samples, rows.samples, rows.next_sample, every, step, nj, s,
+                                     px, py, pz, vx, vy, vz, wx, wy, wz)
+    px, py, pz, vx, vy, vz = parabola(px, py, pz, vx, vy, vz, s.gx, s.gy, s.gz, nj * s.dt)
+    step += nj
+    status, err = ev.after_jump(s.stop_rule, px, pz, vx, s.plane_length, step, s.n_max)
+    return (True, (px, py, pz), (vx, vy, vz, wx, wy, wz), step, ev.count_jump(tally, nj),
+            ev.sampled(rows, n_s, next_sample), 0, status, err)

@@ -1,14 +1,15 @@
 """The dem3d time stepper: one ball, fixed grains, walls; private, numba, arrays and scalars only.
 
 run_ball is the loop; each step is a list of named pieces (docs/kernel.md lists them with their files):
-  flight.*   a flight with no contact possible is jumped whole along its parabola;
-  step.*     half kick, drift, predicted velocity; the neighbour list; the contacts at the new position
-             (grains, base, sheet); per contact its springs carried over and its force and torques
-             (normal, tangential spring and Coulomb cap, rolling spring and cap); the accelerations;
-             the second half kick;
-  ledger.*   the energy ledger's charges (compiled in only when the ledger is on);
-  events.*   contact events, flights, samples, step counts, failures, the stop rules, the record.
-The structures it shares with api (Setup, RESULT, the codes) are in layout.py.
+  flight.fly      a flight with no contact possible is jumped whole along its parabola;
+  step.*          half kick, drift, predicted velocity; the neighbour list; the accelerations; the
+                  second half kick;
+  phases.*        the force evaluation: the contacts at the new position (grains, base, sheet), then per
+                  contact its springs carried over and its force and torques (normal, tangential spring
+                  and Coulomb cap, rolling spring and cap), its ledger charges and its event;
+  ledger.*        the energy ledger's charges (compiled in only when the ledger is on);
+  events.*        flights, samples, step counts, failures, the stop rules, the record.
+The structures it shares with api (Setup, RESULT, Tally, Rows, Flight, the codes) are in layout.py.
 """
 
 import numpy as np
@@ -16,37 +17,25 @@ from numba import njit, prange
 
 from incline.dem3d import events as ev
 from incline.dem3d import ledger as lg
+from incline.dem3d import phases as ph
 from incline.dem3d import step as st
-from incline.dem3d.flight import jump_length, parabola, sample_flight
+from incline.dem3d.flight import fly
 from incline.dem3d.grid import build_list
-from incline.dem3d.layout import (
-    BASE,
-    ERR_CONTACTS,
-    ERR_LIST,
-    ERR_NONE,
-    LEVER_REDUCED,
-    MAXC,
-    SHEET,
-    ST_ERROR,
-)
+from incline.dem3d.layout import ERR_CONTACTS, ERR_LIST, ERR_NONE, LEVER_REDUCED, MAXC, ST_ERROR
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, flights, results, b, touched):
     """Simulate one ball to rest, escape, timeout or error; write its end into results[b] (RESULT).
 
     samples (ns, 10): t, x, y, z, vx, vy, vz, wx, wy, wz every s.sample_every steps (0: none).
     events (ne, 3): t, x, partner of each contact that begins. flights (nf, 3): takeoff time,
     landing time, x distance flown. Arrays of length 0 record nothing; `overflow` flags a full one.
-    touched: None (no energy ledger) or a zeroed bool array over the bed's grains, at least one long
-    (the ledger, and the grains it has touched); numba compiles the two cases apart, pruning the
-    ledger's pieces when it is off (`touched is not None` is decided at compile time).
-    The state lives in scalars and the pieces are inlined (numba's inline="always"). A piece that takes
-    an array touches it on every path, with any branch around the call: else numba's refcounts of its
-    arguments stay in the step loop, two atomic operations per array per call (measured: the one-contact
-    step at 140 instead of 45 ns; docs/kernel.md says which bigger pieces failed this, and
-    benchmarks/dem3d_refcounts.py checks it).
-    The neighbour list and a jump's helpers are not inlined: they run once per many steps.
+    touched: None (no energy ledger) or a zeroed bool array over the bed's grains, at least one long;
+    numba compiles the two cases apart, pruning the ledger's pieces when it is off.
+    The pieces are inlined. numba's "numpy" error model (a division by zero gives inf or NaN, which
+    events.failure reports, rather than raising) is what lets LLVM prune the refcounts of the arrays
+    the pieces take out of the step loop (docs/kernel.md; benchmarks/dem3d_refcounts.py checks it).
     """
     dt, hdt, R, inv_m, inv_i, gnorm, rolling, vstop2, rest_need, hold_need, omax, rebuild2 = st.run_constants(s)
     every, reduced = s.sample_every, s.lever == LEVER_REDUCED
@@ -54,134 +43,81 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     lid = np.empty(s.list_cap, dtype=np.int64)
     tab_id = np.zeros((2, MAXC), dtype=np.int64)     # per contact, this step's and the last: its partner,
     tab_xi = np.zeros((2, MAXC, 8))                  # its tangential and rolling springs and their energies
-    cnx, cny, cnz, cdl, clv = np.empty(MAXC), np.empty(MAXC), np.empty(MAXC), np.empty(MAXC), np.empty(MAXC)
-    cid = np.empty(MAXC, dtype=np.int64)
+    nc1 = MAXC + 1                                   # the contacts, and a slot for a wall that may not touch
+    cnx, cny, cnz, cdl, clv = np.empty(nc1), np.empty(nc1), np.empty(nc1), np.empty(nc1), np.empty(nc1)
+    cid = np.empty(nc1, dtype=np.int64)
 
-    px, py, pz, vx, vy, vz, wx, wy, wz = p0[0], p0[1], p0[2], v0[0], v0[1], v0[2], w0[0], w0[1], w0[2]
-    h = u = (vx, vy, vz, wx, wy, wz)                  # half-step and predicted end velocities
-    ax, ay, az, alx, aly, alz = s.gx, s.gy, s.gz, 0.0, 0.0, 0.0
-    bx, by, bz = px, py, pz                           # where the neighbour list was built
-    nl = build_list(bx, by, bz, s, gx, gy, gz, gr, gid, cell_start, lx, ly, lz, lr, lid)
+    pos, vel = (p0[0], p0[1], p0[2]), (v0[0], v0[1], v0[2], w0[0], w0[1], w0[2])
+    h = u = vel                                      # the half-step and predicted velocities
+    acc, at = (s.gx, s.gy, s.gz, 0.0, 0.0, 0.0), pos  # at: where the neighbour list was built
+    nl = build_list(pos[0], pos[1], pos[2], s, gx, gy, gz, gr, gid, cell_start, lx, ly, lz, lr, lid)
     status, err = (ST_ERROR, ERR_LIST) if nl < 0 else (-1, ERR_NONE)
     nl = max(nl, 0)
-    n_rebuild = 1
-    cur = n_old = nc = n_coll = step = rest = held = 0
-    air_steps = contact_steps = free_steps = jumps = jumped = n_contacts = n_listed = 0
-    n_s = n_e = n_f = overflow = next_sample = worst_id = n_long = 0
-    takeoff_t, takeoff_x, worst, long_length = 0.0, px, 0.0, 0.0
-    dts = 0.0    # the springs do not grow in the evaluation at t = 0
-    first = True
+    tally, rows, flight = ev.new_records(pos[0])
+    cur = n_old = nc = step = rest = held = worst_id = 0
+    worst = 0.0
+    first, on_sheet, last_half = True, False, False  # last_half: the run ended right after a second half kick
     book, stored_start = lg.new_book(), 0.0          # the energy ledger (ledger.py)
-    ke_off, x_off, z_off = lg.kinetic(s.mass, s.inertia, vx, vy, vz, wx, wy, wz), px, pz
-    on_sheet = last_half = False      # last_half: the run ended right after an evaluation's second half kick
+    sheet = (lg.kinetic(s.mass, s.inertia, vel[0], vel[1], vel[2], vel[3], vel[4], vel[5]), pos[0], pos[2])
 
     while status < 0:
         if not first:
-            last_half = False
-            nj = 0
-            if nc == 0 and s.jumps:    # a flight: jump whole steps of the exact parabola if no contact can happen
-                nj = jump_length(px, py, pz, vx, vy, vz, bx, by, bz, s, gnorm, nl, lx, ly, lz, lr, s.n_max - step)
-            if nj >= 2:
-                n_s, next_sample = sample_flight(samples, n_s, next_sample, every, step, nj, s,
-                                                 px, py, pz, vx, vy, vz, wx, wy, wz)
-                px, py, pz, vx, vy, vz = parabola(px, py, pz, vx, vy, vz, s.gx, s.gy, s.gz, nj * dt)
-                step, jumps, jumped, air_steps, rest = step + nj, jumps + 1, jumped + nj, air_steps + nj, 0
-                status, err = ev.after_jump(s.stop_rule, px, pz, vx, s.plane_length, step, s.n_max)
-            else:    # velocity Verlet: half kick, drift, predicted end velocity for the dashpots
-                h = st.kick(vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz, hdt)
-                px, py, pz = st.drift(px, py, pz, h[0], h[1], h[2], dt)
-                u = st.kick(h[0], h[1], h[2], h[3], h[4], h[5], ax, ay, az, alx, aly, alz, hdt)
-                step, dts = step + 1, dt
-            if status < 0 and st.moved_beyond(px, py, pz, bx, by, bz, rebuild2):
-                bx, by, bz, n_rebuild = px, py, pz, n_rebuild + 1
-                nl = build_list(bx, by, bz, s, gx, gy, gz, gr, gid, cell_start, lx, ly, lz, lr, lid)
-                if nl < 0:
-                    status, err = ST_ERROR, ERR_LIST
-            if nj >= 2 or status >= 0:
+            last_half, jumped = False, False
+            if nc == 0 and s.jumps:    # a flight: jumped whole while no contact can happen
+                jumped, pos, vel, step, tally, rows, rest, status, err = fly(
+                    s, gnorm, every, step, pos, vel, at, nl, lx, ly, lz, lr, tally, rows, rest, samples)
+            if not jumped:    # velocity Verlet: half kick, drift, predicted end velocity for the dashpots
+                h = st.kick(vel, acc, hdt)
+                pos, u, step = st.drift(pos, h, dt), st.kick(h, acc, hdt), step + 1
+            if status < 0 and st.moved_beyond(pos, at, rebuild2):
+                at, tally = pos, ev.count_build(tally)
+                nl = build_list(pos[0], pos[1], pos[2], s, gx, gy, gz, gr, gid, cell_start, lx, ly, lz, lr, lid)
+                status, err = (ST_ERROR, ERR_LIST) if nl < 0 else (status, err)
+            if jumped or status >= 0:
                 continue
-
         was_on_sheet = on_sheet
-        # the contacts at the new position: the listed grains, the base, the sheet (its lever 0: no rolling
-        # resistance); the walls' branches stay here, around their writes (docs/kernel.md)
-        nn = st.grain_contacts(px, py, pz, R, reduced, nl, lx, ly, lz, lr, lid, cnx, cny, cnz, cdl, cid, clv)
-        too_many = nn > MAXC
-        nn = min(nn, MAXC)
-        on_base, on_sheet, snx, snz, sdl = st.wall_contacts(px, pz, R, s.top, s.sheet, nn)
-        if on_base:
-            st.put_contact(cnx, cny, cnz, cdl, cid, clv, nn, 0.0, 0.0, 1.0, R - pz, BASE, R)
-            nn += 1
-        if on_sheet:
-            st.put_contact(cnx, cny, cnz, cdl, cid, clv, nn, snx, 0.0, snz, sdl, SHEET, 0.0)
-            nn += 1
-        if too_many or nn >= MAXC:
+        nn, on_sheet, too_many = ph.find_contacts(s, pos, R, reduced, nl, lx, ly, lz, lr, lid,
+                                                  cnx, cny, cnz, cdl, cid, clv)
+        if too_many:
             status, err = ST_ERROR, ERR_CONTACTS
             break
-        # the forces of every contact; springs carried over from the contacts of the last step
-        old, new = cur, 1 - cur
-        total, worst = st.no_forces(), 0.0
-        still = nn == n_old    # a contact made or lost is no static hold
-        if touched is not None:
-            book, n_contacts, n_listed = lg.fresh_book(book), n_contacts + nn, n_listed + nl   # counts: see api
-        for c in range(nn):
-            pid, delta, ncx, ncy, ncz, lever = cid[c], cdl[c], cnx[c], cny[c], cnz[c], clv[c]
-            q = st.carried_slot(tab_id, old, n_old, pid)
-            if delta > worst:
-                worst, worst_id = delta, pid
-            forces = st.one_contact(s, rolling, ncx, ncy, ncz, delta, lever, q < 0, u, h,
-                                    st.carried_springs(tab_xi, old, q), dts)
-            total = st.add_forces(total, forces)
-            if touched is not None:
-                book = lg.charge_one(book, touched, tab_xi, old, new, q, c, pid, s, rolling, delta, ncx, ncy, ncz,
-                                     forces)
-            if hold_need > 0 and still:
-                still = not st.mobilised(s, ncx, ncy, ncz, lever, q < 0, forces)
-            st.keep_springs(tab_id, tab_xi, new, c, pid, forces)
-            if q < 0:
-                row, n_e, overflow, n_coll = ev.contact_begins(n_e, overflow, n_coll, events.shape[0], pid)
-                if row >= 0:
-                    ev.put_row(events, row, step * dt, px, pid)
-        if touched is not None and lg.some_ended(book, n_old):
-            book = lg.charge_ended(book, tab_xi, old, n_old)
+        old, new = cur, 1 - cur      # the spring tables' slots: the last step's, this step's
+        total, worst, worst_id, still, book, tally, rows = ph.contact_forces(
+            s, rolling, hold_need, nn, nl, n_old, old, new, u, h, 0.0 if first else dt, step * dt, pos[0],
+            cid, cdl, cnx, cny, cnz, clv, tab_id, tab_xi, events, touched, book, worst_id, tally, rows)
         had, cur, n_old, nc = nc, new, nn, nn
-        ax, ay, az, alx, aly, alz = st.accelerations(total, inv_m, inv_i, s.gx, s.gy, s.gz)
-        if first:    # this evaluation acts over its second half kick only
+        acc = st.accelerations(total, inv_m, inv_i, s.gx, s.gy, s.gz)
+        if first:    # the springs did not grow in this evaluation, which acts over its second half kick only
             first = False
             if touched is not None:
-                stored_start = lg.stored_energy(book)
-                book = lg.charge_half(book, hdt, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz)
+                stored_start, book = lg.stored_energy(book), lg.charge_half(book, hdt, hdt, vel, acc)
             if every > 0 and samples.shape[0] > 0:
-                ev.record(samples, 0, 0.0, px, py, pz, vx, vy, vz, wx, wy, wz)
-                n_s, next_sample = 1, every
+                ev.record(samples, 0, 0.0, pos, vel)
+                rows = ev.sampled(rows, 1, every)
             continue
 
-        vx, vy, vz, wx, wy, wz = st.kick(h[0], h[1], h[2], h[3], h[4], h[5], ax, ay, az, alx, aly, alz, hdt)
+        vel = st.kick(h, acc, hdt)
         if touched is not None:
-            book, last_half = lg.charge(book, dt, vx, vy, vz, wx, wy, wz), True
-            ke_off, x_off, z_off = lg.off_sheet(was_on_sheet, on_sheet, ke_off, x_off, z_off, s.mass,
-                                                s.inertia, px, pz, vx, vy, vz, wx, wy, wz)
-        contact_steps, free_steps, air_steps = ev.count_step(nc, contact_steps, free_steps, air_steps)
-        row, n_f, overflow, takeoff_t, takeoff_x, n_long, long_length = ev.flight_log(
-            n_f, overflow, flights.shape[0], had, nc, step * dt, px, takeoff_t, takeoff_x, n_long, long_length,
-            s.flight_min)
+            book, sheet = lg.charge_step(book, dt, was_on_sheet, on_sheet, sheet, s.mass, s.inertia, pos, vel)
+            last_half = True
+        tally = ev.count_step(tally, nc)
+        row, rows, flight = ev.flight_log(rows, flight, flights.shape[0], had, nc, step * dt, pos[0], s.flight_min)
         if row >= 0:
-            ev.put_row(flights, row, takeoff_t, step * dt, px - takeoff_x)
-        err = ev.failure(px, py, pz, vx, vy, vz, wx, wy, wz, worst, omax)
+            ev.put_row(flights, row, flight.takeoff_t, step * dt, pos[0] - flight.takeoff_x)
+        err = ev.failure(pos, vel, worst, omax)
         if err != ERR_NONE:
             status = ST_ERROR
             break
-        if every > 0 and step == next_sample and n_s < samples.shape[0]:
-            ev.record(samples, n_s, step * dt, px, py, pz, vx, vy, vz, wx, wy, wz)
-            n_s, next_sample = n_s + 1, next_sample + every
-        status, rest, held = ev.stop_rules(s.stop_rule, vx, vy, vz, vstop2, rest, held, not still, rest_need,
-                                           hold_need, px, s.plane_length, step, s.n_max)
+        if every > 0 and step == rows.next_sample and rows.samples < samples.shape[0]:
+            ev.record(samples, rows.samples, step * dt, pos, vel)
+            rows = ev.sampled(rows, rows.samples + 1, rows.next_sample + every)
+        status, rest, held = ev.stop_rules(s.stop_rule, vel[0], vel[1], vel[2], vstop2, rest, held, not still,
+                                           rest_need, hold_need, pos[0], s.plane_length, step, s.n_max)
 
     if touched is not None and last_half:    # the last evaluation's second half kick only: take it back
-        book = lg.charge_half(book, -hdt, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz)
-    ev.write_result(results, b, status, step, rest, err, n_coll, air_steps, contact_steps, free_steps, jumps,
-                    jumped, n_rebuild, n_s, n_e, n_f, overflow, nc, n_contacts, n_listed, px, py, pz, worst, worst_id,
-                    R, takeoff_x)
-    lg.write_ledger(results, b, s, p0, v0, w0, px, py, pz, vx, vy, vz, wx, wy, wz, book, stored_start,
-                    ke_off, x_off, z_off, n_long, long_length)
+        book = lg.charge_half(book, -hdt, hdt, vel, acc)
+    ev.write_result(results, b, status, step, rest, err, tally, rows, nc, pos, worst, worst_id, R, flight)
+    lg.write_ledger(results, b, s, p0, v0, w0, pos, vel, book, stored_start, sheet, flight)
 
 
 @njit(cache=True, parallel=True)

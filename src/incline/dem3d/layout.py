@@ -1,5 +1,6 @@
 """The dem3d kernel's shared structures and codes: Setup (the run's constants, a namedtuple of scalars
-built by api.setup), RESULT (the record each ball writes at its end, a numpy structured dtype), and the
+built by api.setup), the counters a run carries (Tally, Rows, Flight: namedtuples of scalars, which live
+in registers), RESULT (the record each ball writes at its end, a numpy structured dtype), and the
 numbers that name a contact's partner, the energy ledger's channels, a ball's status and its error.
 """
 import collections
@@ -15,6 +16,18 @@ Setup = collections.namedtuple("Setup", [
     "v_stop", "t_rest", "t_hold", "n_max", "sample_every", "stop_rule", "jumps",  # the run
     "flight_min",                                              # the shortest flight the statistics count
 ])
+
+# what the ball has done so far: collisions, steps by kind, jumps, list builds, and (ledger on) the
+# contacts and listed grains summed over evaluations
+Tally = collections.namedtuple("Tally", [
+    "collisions", "air_steps", "contact_steps", "free_steps", "jumps", "jumped_steps", "list_builds",
+    "contacts", "listed",
+])
+# the rows written so far into the samples, events and flights tables, the step of the next sample,
+# and whether a table ran out of rows
+Rows = collections.namedtuple("Rows", ["samples", "next_sample", "events", "flights", "overflow"])
+# the last takeoff, and the flights of at least flight_min: their number and summed x length
+Flight = collections.namedtuple("Flight", ["takeoff_t", "takeoff_x", "n_long", "long_length"])
 
 RESULT = np.dtype([
     ("status", np.int64), ("steps", np.int64), ("rest_steps", np.int64), ("error", np.int64),

@@ -45,9 +45,10 @@ def fresh_book(book):
 
 
 @njit(cache=True, inline="always")
-def charge(book, scale, vx, vy, vz, wx, wy, wz):
+def charge(book, scale, vel):
     """Charge each channel scale times its power F·v + T·ω (its energy lost is minus its work)."""
     chan, lost, found, stored, n_touched = book
+    vx, vy, vz, wx, wy, wz = vel
     (n0, n1, n2, d0, d1, d2, d3, d4, d5, s0, s1, s2, s3, s4, s5, f3, f4, f5, r3, r4, r5) = chan
     lost = (lost[0] - scale * (n0 * vx + n1 * vy + n2 * vz),
             lost[1] - scale * (d0 * vx + d1 * vy + d2 * vz + d3 * wx + d4 * wy + d5 * wz),
@@ -58,11 +59,11 @@ def charge(book, scale, vx, vy, vz, wx, wy, wz):
 
 
 @njit(cache=True, inline="always")
-def charge_half(book, scale, hdt, vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz):
+def charge_half(book, scale, hdt, v, a):
     """The run's first evaluation acts over its second half kick only, the last one over its first:
     charge scale (±dt/2) times the power at v + a dt/4, the mean velocity of that half kick."""
-    return charge(book, scale, vx + 0.5 * hdt * ax, vy + 0.5 * hdt * ay, vz + 0.5 * hdt * az,
-                  wx + 0.5 * hdt * alx, wy + 0.5 * hdt * aly, wz + 0.5 * hdt * alz)
+    return charge(book, scale, (v[0] + 0.5 * hdt * a[0], v[1] + 0.5 * hdt * a[1], v[2] + 0.5 * hdt * a[2],
+                                v[3] + 0.5 * hdt * a[3], v[4] + 0.5 * hdt * a[4], v[5] + 0.5 * hdt * a[5]))
 
 
 @njit(cache=True, inline="always")
@@ -141,12 +142,6 @@ def stored_energy(book):
 
 
 @njit(cache=True, inline="always")
-def some_ended(book, n_old):
-    """Whether a contact of the last step was not found again."""
-    return book[2] != (1 << n_old) - 1
-
-
-@njit(cache=True, inline="always")
 def charge_ended(book, tab_xi, old, n_old):
     """A contact of the last step not found again (bit q of found clear) takes its springs' stored
     energy (slots 6, 7 of its row) with it: to sliding and to rolling friction."""
@@ -173,18 +168,28 @@ def first_touch(touched, n_touched, pid, carried):
 
 
 @njit(cache=True, inline="always")
-def off_sheet(was_on_sheet, on_sheet, ke_off, x_off, z_off, mass, inertia, px, pz, vx, vy, vz, wx, wy, wz):
-    """The ball's kinetic energy and place when it last left the launch sheet."""
+def off_sheet(was_on_sheet, on_sheet, sheet, mass, inertia, pos, vel):
+    """The ball's kinetic energy and place (x, z) when it last left the launch sheet."""
     if was_on_sheet and not on_sheet:
-        return kinetic(mass, inertia, vx, vy, vz, wx, wy, wz), px, pz
-    return ke_off, x_off, z_off
+        vx, vy, vz, wx, wy, wz = vel
+        return kinetic(mass, inertia, vx, vy, vz, wx, wy, wz), pos[0], pos[2]
+    return sheet
+
+
+@njit(cache=True, inline="always")
+def charge_step(book, dt, was_on_sheet, on_sheet, sheet, mass, inertia, pos, vel):
+    """A whole step's charge, dt times each channel's power at the synchronised velocity; and the
+    ball's kinetic energy and place if it has just left the launch sheet."""
+    return charge(book, dt, vel), off_sheet(was_on_sheet, on_sheet, sheet, mass, inertia, pos, vel)
 
 
 @njit(cache=True)
-def write_ledger(results, b, s, p0, v0, w0, px, py, pz, vx, vy, vz, wx, wy, wz, book, stored_start,
-                 ke_off, x_off, z_off, n_long, long_length):
-    """The ledger's fields of the ball's record (zeros in the channels when the ledger is off)."""
+def write_ledger(results, b, s, p0, v0, w0, pos, vel, book, stored_start, sheet, flight):
+    """The ledger's fields of the ball's record (zeros in the channels when the ledger is off); pos, vel:
+    the ball's end; sheet: off_sheet's (kinetic energy, x, z); flight: layout.Flight."""
     _, lost, _, stored, n_touched = book
+    px, py, pz = pos
+    vx, vy, vz, wx, wy, wz = vel
     out = results[b]
     out.kinetic_start = kinetic(s.mass, s.inertia, v0[0], v0[1], v0[2], w0[0], w0[1], w0[2])
     out.kinetic_end = kinetic(s.mass, s.inertia, vx, vy, vz, wx, wy, wz)
@@ -196,9 +201,7 @@ def write_ledger(results, b, s, p0, v0, w0, px, py, pz, vx, vy, vz, wx, wy, wz, 
     out.loss_sliding = lost[SLIDING]
     out.loss_rolling_friction = lost[ROLLING_FRICTION]
     out.loss_rolling_dashpot = lost[ROLLING_DASHPOT]
-    out.kinetic_off_sheet = ke_off
-    out.x_off_sheet = x_off
-    out.z_off_sheet = z_off
-    out.n_flights_long = n_long
-    out.flight_long_length = long_length
+    out.kinetic_off_sheet, out.x_off_sheet, out.z_off_sheet = sheet[0], sheet[1], sheet[2]
+    out.n_flights_long = flight.n_long
+    out.flight_long_length = flight.long_length
     out.n_grains_touched = n_touched

@@ -32,16 +32,16 @@ def run_constants(s):
 
 
 @njit(cache=True, inline="always")
-def kick(vx, vy, vz, wx, wy, wz, ax, ay, az, alx, aly, alz, hdt):
-    """Half a step of the accelerations: v + a dt/2, ω + α dt/2."""
-    return (vx + hdt * ax, vy + hdt * ay, vz + hdt * az,
-            wx + hdt * alx, wy + hdt * aly, wz + hdt * alz)
+def kick(v, a, hdt):
+    """Half a step of the accelerations: v + a dt/2, ω + α dt/2 (v = (v, ω), a = (a, α))."""
+    return (v[0] + hdt * a[0], v[1] + hdt * a[1], v[2] + hdt * a[2],
+            v[3] + hdt * a[3], v[4] + hdt * a[4], v[5] + hdt * a[5])
 
 
 @njit(cache=True, inline="always")
-def drift(px, py, pz, hx, hy, hz, dt):
+def drift(p, h, dt):
     """A whole step at the half-step velocity."""
-    return px + dt * hx, py + dt * hy, pz + dt * hz
+    return p[0] + dt * h[0], p[1] + dt * h[1], p[2] + dt * h[2]
 
 
 @njit(cache=True, inline="always")
@@ -54,11 +54,11 @@ def accelerations(total, inv_m, inv_i, gx, gy, gz):
 
 
 @njit(cache=True, inline="always")
-def moved_beyond(px, py, pz, bx, by, bz, rebuild2):
-    """Whether the centre has moved from where the neighbour list was built by more than half its skin."""
-    ddx = px - bx
-    ddy = py - by
-    ddz = pz - bz
+def moved_beyond(p, at, rebuild2):
+    """Whether the centre has moved from where the neighbour list was built (at) by more than half its skin."""
+    ddx = p[0] - at[0]
+    ddy = p[1] - at[1]
+    ddz = p[2] - at[2]
     return ddx * ddx + ddy * ddy + ddz * ddz > rebuild2
 
 
