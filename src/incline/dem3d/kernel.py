@@ -21,7 +21,7 @@ from incline.dem3d import phases as ph
 from incline.dem3d import step as st
 from incline.dem3d.flight import fly
 from incline.dem3d.grid import build_list
-from incline.dem3d.layout import ERR_CONTACTS, ERR_LIST, ERR_NONE, LEVER_REDUCED, MAXC, ST_ERROR
+from incline.dem3d.layout import ERR_CONTACTS, ERR_LIST, ERR_NONE, LEVER_REDUCED, ST_ERROR
 
 
 @njit(cache=True, error_model="numpy")
@@ -32,20 +32,13 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     events (ne, 3): t, x, partner of each contact that begins. flights (nf, 3): takeoff time,
     landing time, x distance flown. Arrays of length 0 record nothing; `overflow` flags a full one.
     touched: None (no energy ledger) or a zeroed bool array over the bed's grains, at least one long;
-    numba compiles the two cases apart, pruning the ledger's pieces when it is off.
-    The pieces are inlined. numba's "numpy" error model (a division by zero gives inf or NaN, which
-    events.failure reports, rather than raising) is what lets LLVM prune the refcounts of the arrays
-    the pieces take out of the step loop (docs/kernel.md; benchmarks/dem3d_refcounts.py checks it).
+    numba compiles the two cases apart, without the ledger's pieces when it is off. The pieces are
+    inlined; the "numpy" error model (a division by zero gives inf or NaN, which events.failure reports)
+    lets LLVM prune their arrays' refcounts out of the loop (docs/kernel.md, benchmarks/dem3d_refcounts.py).
     """
     dt, hdt, R, inv_m, inv_i, gnorm, rolling, vstop2, rest_need, hold_need, omax, rebuild2 = st.run_constants(s)
     every, reduced = s.sample_every, s.lever == LEVER_REDUCED
-    lx, ly, lz, lr = np.empty(s.list_cap), np.empty(s.list_cap), np.empty(s.list_cap), np.empty(s.list_cap)
-    lid = np.empty(s.list_cap, dtype=np.int64)
-    tab_id = np.zeros((2, MAXC), dtype=np.int64)     # per contact, this step's and the last: its partner,
-    tab_xi = np.zeros((2, MAXC, 8))                  # its tangential and rolling springs and their energies
-    nc1 = MAXC + 1                                   # the contacts, and a slot for a wall that may not touch
-    cnx, cny, cnz, cdl, clv = np.empty(nc1), np.empty(nc1), np.empty(nc1), np.empty(nc1), np.empty(nc1)
-    cid = np.empty(nc1, dtype=np.int64)
+    lx, ly, lz, lr, lid, cnx, cny, cnz, cdl, clv, cid, tab_id, tab_xi = st.work_arrays(s.list_cap)
 
     pos, vel = (p0[0], p0[1], p0[2]), (v0[0], v0[1], v0[2], w0[0], w0[1], w0[2])
     h = u = vel                                      # the half-step and predicted velocities

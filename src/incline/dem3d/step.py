@@ -10,6 +10,7 @@ predicted velocity v + a dt, and the tangential springs grow by the half-step sl
 """
 import math
 
+import numpy as np
 from numba import njit
 
 from incline.dem3d.contact import contact_force, rolling_torque
@@ -29,6 +30,21 @@ def run_constants(s):
     gnorm = math.sqrt(s.gx * s.gx + s.gy * s.gy + s.gz * s.gz)
     return (dt, 0.5 * dt, s.R, 1.0 / s.mass, 1.0 / s.inertia, gnorm, rolling, s.v_stop * s.v_stop, rest_need,
             hold_need, s.overlap_max * s.R, (0.5 * s.skin) ** 2)
+
+
+@njit(cache=True, inline="always")
+def work_arrays(list_cap):
+    """The arrays a run fills: the neighbour list (x, y, z, r, grain index; list_cap long), the contacts
+    of a step (normal, overlap, lever arm, partner; MAXC + 1 long, for a wall written whether it touches
+    or not: phases.find_contacts), and the spring tables, rows 0 and 1 the last step's and this step's:
+    per contact its partner (tab_id) and its tangential and rolling springs and their energies (tab_xi)."""
+    lx, ly, lz, lr = np.empty(list_cap), np.empty(list_cap), np.empty(list_cap), np.empty(list_cap)
+    lid = np.empty(list_cap, dtype=np.int64)
+    n = MAXC + 1
+    cnx, cny, cnz, cdl, clv = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    cid = np.empty(n, dtype=np.int64)
+    return (lx, ly, lz, lr, lid, cnx, cny, cnz, cdl, clv, cid, np.zeros((2, MAXC), dtype=np.int64),
+            np.zeros((2, MAXC, 8)))
 
 
 @njit(cache=True, inline="always")
