@@ -1,6 +1,8 @@
 """dem3d from the states a division can meet at exactly zero: touching at rest, zero speed, zero gap,
 a grain exactly under the centre, grazing. Each must give a finite, sensible result, never a crash
-(numba raises ZeroDivisionError where numpy would give NaN).
+(a division by zero raises ZeroDivisionError under numba's default error model, in the flight's and
+the list's functions; run_ball's "numpy" model gives inf or NaN, which its failure check reports as
+an error: either way a case here fails).
 
 A deterministic grid of exact geometries plus a seeded random sample of exact contacts (hypothesis is
 not among the pinned packages).
