@@ -16,21 +16,24 @@ from incline.dem3d.layout import BASE, MAXC, SHEET
 
 @njit(cache=True, inline="always")
 def find_contacts(s, pos, R, reduced, nl, lx, ly, lz, lr, lid, cnx, cny, cnz, cdl, cid, clv):
-    """The contacts at the new position, written into the contact arrays (MAXC + 1 long): the listed
-    grains, the base, the sheet (its edge a line contact; lever 0: no rolling resistance). Returns (their
-    number, on the sheet, too many: MAXC or more). Each wall is written into the next slot whether it
-    touches or not, and counted only if it does: the arrays' last use is then on every path, which
-    keeps their refcounts out of the step loop (docs/kernel.md)."""
+    """The contacts at the new position, written into the contact arrays (MAXC long): the listed grains,
+    the base, the sheet (its edge a line contact; lever 0: no rolling resistance). Returns (their number,
+    on the sheet, too many: as many as the arrays hold, or more). The arrays' room is read after the
+    walls' writes, on every path: that last use keeps their refcounts out of the step loop, where a last
+    use in a branch would not (docs/kernel.md)."""
     px, py, pz = pos
     nn = st.grain_contacts(px, py, pz, R, reduced, nl, lx, ly, lz, lr, lid, cnx, cny, cnz, cdl, cid, clv)
     too_many = nn > MAXC
     nn = min(nn, MAXC)
     on_base, on_sheet, snx, snz, sdl = st.wall_contacts(px, pz, R, s.top, s.sheet, nn)
-    st.put_contact(cnx, cny, cnz, cdl, cid, clv, nn, 0.0, 0.0, 1.0, R - pz, BASE, R)
-    nn += on_base
-    st.put_contact(cnx, cny, cnz, cdl, cid, clv, nn, snx, 0.0, snz, sdl, SHEET, 0.0)
-    nn += on_sheet
-    return nn, on_sheet, too_many or nn >= MAXC
+    if on_base:
+        st.put_contact(cnx, cny, cnz, cdl, cid, clv, nn, 0.0, 0.0, 1.0, R - pz, BASE, R)
+        nn += 1
+    if on_sheet:
+        st.put_contact(cnx, cny, cnz, cdl, cid, clv, nn, snx, 0.0, snz, sdl, SHEET, 0.0)
+        nn += 1
+    room = min(cnx.size, cny.size, cnz.size, cdl.size, cid.size, clv.size)
+    return nn, on_sheet, too_many or nn >= room
 
 
 @njit(cache=True, inline="always")

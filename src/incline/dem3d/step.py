@@ -35,14 +35,13 @@ def run_constants(s):
 @njit(cache=True, inline="always")
 def work_arrays(list_cap):
     """The arrays a run fills: the neighbour list (x, y, z, r, grain index; list_cap long), the contacts
-    of a step (normal, overlap, lever arm, partner; MAXC + 1 long, for a wall written whether it touches
-    or not: phases.find_contacts), and the spring tables, rows 0 and 1 the last step's and this step's:
-    per contact its partner (tab_id) and its tangential and rolling springs and their energies (tab_xi)."""
+    of a step (normal, overlap, lever arm, partner; MAXC long), and the spring tables, rows 0 and 1 the
+    last step's and this step's: per contact its partner (tab_id) and its tangential and rolling springs
+    and their energies (tab_xi)."""
     lx, ly, lz, lr = np.empty(list_cap), np.empty(list_cap), np.empty(list_cap), np.empty(list_cap)
     lid = np.empty(list_cap, dtype=np.int64)
-    n = MAXC + 1
-    cnx, cny, cnz, cdl, clv = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-    cid = np.empty(n, dtype=np.int64)
+    cnx, cny, cnz, cdl, clv = np.empty(MAXC), np.empty(MAXC), np.empty(MAXC), np.empty(MAXC), np.empty(MAXC)
+    cid = np.empty(MAXC, dtype=np.int64)
     return (lx, ly, lz, lr, lid, cnx, cny, cnz, cdl, clv, cid, np.zeros((2, MAXC), dtype=np.int64),
             np.zeros((2, MAXC, 8)))
 
