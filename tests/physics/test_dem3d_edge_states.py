@@ -142,3 +142,20 @@ def test_random_exact_contacts():
         ds = dem3d.trace(bed, 2 * R, theta, pos, vel, [0, 0, 0], dem3d.Params(ledger=True), t_max=0.2,
                          sample_dt=1e-3)
         assert finite(ds), (g, polar, azimuth, speed, theta, ds.attrs["error_reason"])
+
+
+@pytest.mark.parametrize("n_grains, overflows", [(14, False), (15, False), (16, True), (17, True)])
+def test_more_contacts_than_the_kernel_holds_is_an_error(n_grains, overflows):
+    """A ball resting on a ring of n small grains, all touching it at once: up to MAXC - 1 (15) contacts
+    run; MAXC or more is the error that names the limit, never a write past the contact arrays."""
+    rg, ring = 0.1e-3, 0.6e-3            # grains of radius 0.1 mm on a ring of radius 0.6 mm
+    phi = 2 * np.pi * np.arange(n_grains) / n_grains
+    bed = beds.make_bed(0.01 + ring * np.cos(phi), 0.01 + ring * np.sin(phi), [rg] * n_grains,
+                        length=0.1, width=0.02)
+    z = rg + math.sqrt((R + rg) ** 2 - ring**2) - 1e-6    # 1 µm into every grain, above the base
+    ds = dem3d.trace(bed, 2 * R, 0.0, [0.01, 0.01, z], [0, 0, 0], [0, 0, 0], t_max=1e-3, sample_dt=1e-4)
+    if overflows:
+        assert ds.attrs["status"] == records.ERROR
+        assert "16 or more simultaneous contacts" in ds.attrs["error_reason"]
+    else:
+        assert ds.attrs["status"] != records.ERROR, ds.attrs["error_reason"]

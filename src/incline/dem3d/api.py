@@ -138,7 +138,7 @@ def _error_reason(code, t, value, partner):
     if code == layout.ERR_LIST:
         return "neighbour list capacity exceeded"
     if code == layout.ERR_CONTACTS:
-        return f"more than {layout.MAXC} simultaneous contacts at t={t:.6g} s"
+        return f"{layout.MAXC} or more simultaneous contacts at t={t:.6g} s (the kernel holds {layout.MAXC - 1})"
     return f"error code {code}"
 
 

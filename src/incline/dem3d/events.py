@@ -22,7 +22,8 @@ from incline.dem3d.layout import (
 
 @njit(cache=True, inline="always")
 def new_records(px):
-    """Nothing done, nothing written, no flight begun (the first takeoff is counted from px)."""
+    """Nothing done, nothing written, no flight begun (the first takeoff is counted from px). numba has
+    no namedtuple._replace, so each update below builds the whole tuple again."""
     return Tally(0, 0, 0, 0, 0, 0, 1, 0, 0), Rows(0, 0, 0, 0, 0), Flight(0.0, px, 0, 0.0)
 
 

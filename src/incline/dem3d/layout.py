@@ -46,7 +46,7 @@ RESULT = np.dtype([
     ("n_flights_long", np.int64), ("flight_long_length", np.float64), ("n_grains_touched", np.int64),
 ])
 
-MAXC = 16  # simultaneous contacts a ball can hold
+MAXC = 16  # the contact arrays' length: a ball holds up to MAXC - 1 contacts, MAXC or more is an error
 # the energy ledger's dissipative channels (ledger.py)
 NORMAL_DASHPOT, TANGENTIAL_DASHPOT, SLIDING, ROLLING_FRICTION, ROLLING_DASHPOT = range(5)
 N_CHANNELS = 5
