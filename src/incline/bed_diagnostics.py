@@ -68,8 +68,9 @@ def diagnose(bed, n_bins=60, r_range=None, n_transects=64, contact_gap=0.05):
     overlap = _pair_overlaps(tree, r)
     neighbours, triangulation = _delaunay(points, width)
     psi6, orientation, mean_neighbours = _psi6(points, neighbours, width)
-    circles = _empty_circles(points, r, tree, triangulation, length, width, diameter)
-    voids = _voids(r, tree, triangulation, length, width, diameter)
+    centre, clearance = _clearances(r, tree, triangulation, length, width, diameter)
+    circles = clearance[(centre[:, 1] >= 0) & (centre[:, 1] < width) & (clearance > 0)]
+    voids = _voids(triangulation[0], centre, clearance, width)
     gaps, coverage = _transects(x, np.mod(y, width), r, length, width, int(n_transects))
 
     c_edges = np.linspace(0.0, max(float(circles.max()) if circles.size else diameter, 1e-12),
@@ -207,9 +208,10 @@ def _delaunay(points, width):
     edges = np.concatenate([s[:, [0, 1]], s[:, [1, 2]], s[:, [2, 0]],
                             s[:, [1, 0]], s[:, [2, 1]], s[:, [0, 2]]])
     edges = edges[edges[:, 0] < n]
-    # unique rows in lexicographic order, through a 1-D key (np.unique(axis=0) takes twice as long)
+    # unique rows in lexicographic order, through a sorted 1-D key (np.unique hashes it: ten times slower)
     m = np.int64(extended.shape[0])
-    key = np.unique(edges[:, 0].astype(np.int64) * m + edges[:, 1])
+    key = np.sort(edges[:, 0].astype(np.int64) * m + edges[:, 1])
+    key = key[np.concatenate([[True], key[1:] != key[:-1]])]
     edges = np.stack([key // m, key % m], axis=1)
     return (edges, extended, origin), (tri, extended)
 
@@ -226,24 +228,10 @@ def _psi6(points, neighbours, width):
     return np.abs(psi), np.rad2deg(np.angle(psi)) / 6, float(np.mean(count))
 
 
-def _empty_circles(points, r, tree, triangulation, length, width, diameter):
-    tri, extended = triangulation
-    a, b, c = (extended[tri.simplices[:, k]] for k in range(3))
-    centre = _circumcentres(a, b, c)
-    keep = ((centre[:, 1] >= 0) & (centre[:, 1] < width)
-            & (centre[:, 0] >= diameter) & (centre[:, 0] <= length - diameter))
-    centre = centre[keep]
-    if centre.shape[0] == 0:
-        return np.empty(0)
-    k = min(8, points.shape[0])
-    distance, index = tree.query(centre, k=k)
-    distance, index = distance.reshape(len(centre), k), index.reshape(len(centre), k)
-    clearance = np.min(distance - r[index], axis=1)
-    return clearance[clearance > 0]
-
-
-def _voids(r, tree, triangulation, length, width, diameter):
-    """The largest empty circle of each void (maximal-ball clusters of Delaunay triangles; see diagnose)."""
+def _clearances(r, tree, triangulation, length, width, diameter):
+    """Each Delaunay triangle's circumcentre and the clearance there: the distance to the nearest grain
+    surface, -inf for centres within one mean diameter of the x ends. One query serves the empty
+    circles (the centres in the strip) and the voids (every centre, its copies across the edge too)."""
     tri, extended = triangulation
     s = tri.simplices
     centre = _circumcentres(*(extended[s[:, k]] for k in range(3)))
@@ -255,7 +243,13 @@ def _voids(r, tree, triangulation, length, width, diameter):
         distance, index = tree.query(query, k=k)
         distance, index = distance.reshape(len(query), k), index.reshape(len(query), k)
         clearance[node] = np.min(distance - r[index], axis=1)
-    node &= clearance > 0
+    return centre, clearance
+
+
+def _voids(tri, centre, clearance, width):
+    """The largest empty circle of each void (maximal-ball clusters of Delaunay triangles; see diagnose)."""
+    s = tri.simplices
+    node = clearance > 0
     if not np.any(node):
         return np.empty(0)
     # Triangle pairs across each shared edge, both of them open, joined where the bigger circle holds

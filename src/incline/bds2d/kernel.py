@@ -55,8 +55,10 @@ def _extend(gx, gr, n_all, state, x_end, x_need, x_total, offset, model):
             lx[nl] = gx[k] - offset
             lr[nl] = gr[k]
             nl += 1
-    prof = _build_profile(lx, lr, nl, model.R, model.hs, model.length, model.theta, complete, model.r_min,
-                          model.r_max)
+    # np.int64 and np.bool_ around values numba may type as literals: a literal argument compiles a
+    # specialization of its own (three of _build_profile, ~10 s of an empty cache's compile)
+    prof = _build_profile(lx, lr, np.int64(nl), model.R, model.hs, model.length, model.theta, complete,
+                          model.r_min, model.r_max)
     return gx, gr, n_all, state, x_end, complete, prof
 
 
@@ -114,12 +116,12 @@ def _simulate(seed, offset, fixed_x, fixed_r, model, start, out, rec):
         x_end = INF
         state = np.uint64(seed)
         complete = True
-        prof = _build_profile(gx, gr, n_all, R, model.hs, length, theta, True, model.r_min, r_max)
+        prof = _build_profile(gx, gr, n_all, R, model.hs, length, theta, np.bool_(True), model.r_min, r_max)
     else:
         gx = np.empty(256)
         gr = np.empty(256)
         gx, gr, n_all, state, x_end, complete, prof = _extend(
-            gx, gr, 0, np.uint64(seed), 0.0, offset + 0.005 + margin, x_total, offset, model)
+            gx, gr, np.int64(0), np.uint64(seed), 0.0, offset + 0.005 + margin, x_total, offset, model)
     pieces, basins, valid_x = prof
 
     # launch: sliding on the sheet at V_i, arriving at its edge (or at a grain poking above it)

@@ -177,5 +177,5 @@ def _ball_seeds(base, line_word, n, shared, length):
 def _realise(seed, r_min, r_max, fraction, length):
     gx = np.empty(256)
     gr = np.empty(256)
-    gx, gr, n, state, x_end = _grow_line(gx, gr, 0, np.uint64(seed), 0.0, r_min, r_max, fraction, length)
+    gx, gr, n, state, x_end = _grow_line(gx, gr, np.int64(0), np.uint64(seed), 0.0, r_min, r_max, fraction, length)
     return gx[:n].copy(), gr[:n].copy(), x_end

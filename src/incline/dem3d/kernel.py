@@ -119,7 +119,8 @@ def run_many(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, results, n_grains, 
     carries: None (no ball keeps the energy ledger) or a bool per ball: ball b keeps it (over the bed's
     n_grains grains), and the others run the kernel compiled without it; both give the same trajectory
     to the bit. numba compiles the None case apart, without the ledger's kernel (half the compile time)."""
-    for b in prange(p0.shape[0]):
+    for i in prange(p0.shape[0]):
+        b = np.int64(i)     # prange's index is typed int64 and uint64 by turns: one type, half the compiles
         samples = np.empty((0, 10))
         events = np.empty((0, 3))
         flights = np.empty((0, 3))
