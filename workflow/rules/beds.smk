@@ -10,6 +10,9 @@ rule bed:
         "logs/bed/{bed}-{bed_key}.log",
     benchmark:
         "benchmarks/out/bed/{bed}-{bed_key}.tsv"
+    # beds and kernels first: every simulation waits for its bed, and Snakemake otherwise prefers jobs
+    # with big inputs (a bed's simulations), so that the sand bed started 2 min late (benchmarks/README.md)
+    priority: 1
     threads: 1
     resources:
         mem_mb=1500,

@@ -42,6 +42,8 @@ rule calibration_bed:
         "benchmarks/out/calibration/bed_{calbed}.tsv"
     wildcard_constraints:
         calbed="[A-Za-z][A-Za-z0-9_]*",
+    # first, as the pipeline's beds (beds.smk)
+    priority: 1
     threads: 1
     resources:
         mem_mb=1500,

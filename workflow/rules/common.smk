@@ -1,6 +1,8 @@
 # Config validation and the helpers every rule file shares: paths, grid, seeds, code dependencies.
 from pathlib import Path
 
+import jsonschema
+import yaml
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
@@ -17,7 +19,10 @@ except WorkflowError as error:
     raise WorkflowError(f"config error at {cause.json_path.replace('$.', '', 1)}: {cause.message}") from None
 try:
     grid.check(config)
-    check_calibration(config, validate=lambda c: validate(c, "../schemas/config.schema.yaml", set_default=False))
+    # One validator for every candidate's config (the calibration's and the map's, ~50): snakemake's
+    # validate reads the schema afresh on each call, ~0.3 s of YAML apiece, at every start of snakemake
+    schema = yaml.safe_load(Path(workflow.basedir, "workflow/schemas/config.schema.yaml").read_text())
+    check_calibration(config, validate=jsonschema.Draft202012Validator(schema).validate)
 except grid.ConfigError as error:
     raise WorkflowError(f"config error: {error}") from None
 

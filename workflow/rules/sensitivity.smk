@@ -43,6 +43,8 @@ rule sensitivity_bed:
         f"benchmarks/out/{SENSITIVITY_NAME}/bed_{{sensbed}}.tsv"
     wildcard_constraints:
         sensbed="[A-Za-z][A-Za-z0-9_]*",
+    # first, as the pipeline's beds (beds.smk)
+    priority: 1
     threads: 1
     resources:
         mem_mb=1500,

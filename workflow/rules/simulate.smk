@@ -16,6 +16,8 @@ rule kernels:
         "logs/kernels/{engine}.log",
     benchmark:
         "benchmarks/out/kernels/{engine}.tsv"
+    # first, with the beds (beds.smk)
+    priority: 1
     threads: 1
     resources:
         mem_mb=800,

@@ -150,7 +150,7 @@ def _check_metrics(metrics):
 
 
 def _validation_message(error):
-    cause = error.__context__
+    cause = error if hasattr(error, "json_path") else error.__context__    # jsonschema's, or wrapped by snakemake
     if hasattr(cause, "json_path"):
         return f"{cause.json_path.replace('$.', '', 1)}: {cause.message}"
     return str(error)
