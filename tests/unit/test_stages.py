@@ -136,3 +136,29 @@ def test_importing_a_stage_loads_no_numba(stage):
             "print(sorted(m for m in sys.modules if m.split('.')[0] == 'numba'))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
+
+
+def test_a_job_s_threads_are_numba_s_threads(tmp_path):
+    """A job given one thread runs numba's parallel loops on one, whatever the host's CPU count, and
+    so does the simulate script (snakemake.threads): numba is not yet imported when the stage starts,
+    so the thread pool is sized by it; where numba is imported already, its count is set, within that pool."""
+    script = f"""
+import sys
+from incline.stages._job import stage
+
+@stage
+def run(inputs, outputs, params, log):
+    import numba
+    print(numba.config.NUMBA_NUM_THREADS, numba.get_num_threads())
+
+assert "numba" not in sys.modules
+run({{}}, {{}}, {{}}, {str(tmp_path / "job.log")!r}, threads=1)
+import numba
+from incline.stages._job import use_threads
+use_threads(2)
+print(numba.get_num_threads())
+"""
+    env = {"NUMBA_NUM_THREADS": "2", "PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT / "src")}
+    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, env=env, check=True)
+    assert out.stdout.split() == ["1", "1", "1"]
+    assert "snakemake.threads" in (ROOT / "workflow" / "scripts" / "simulate.py").read_text()

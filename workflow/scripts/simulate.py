@@ -1,3 +1,3 @@
 from incline.stages import simulate
 
-simulate.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log)
+simulate.run(snakemake.input, snakemake.output, snakemake.params, snakemake.log, snakemake.threads)

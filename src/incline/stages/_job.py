@@ -1,12 +1,13 @@
 """What every stage shares: its entry shape, plain arguments, and one log file per job.
 
 Public: stage, the decorator that turns body(inputs, outputs, params, log) into a stage's run();
-paths, a named input as a list of paths.
+use_threads, numba's thread count; paths, a named input as a list of paths.
 """
 import contextlib
 import functools
 import logging
 import os
+import sys
 import time
 from pathlib import Path
 
@@ -27,9 +28,12 @@ def stage(body):
     raised; except a damaged input (DamagedInput), a person's fault to mend, which is logged as its one
     line and ends the job's process with that line alone on stderr and exit status 1 (SystemExit: a
     stage's run is its job's whole script, and Python prints no traceback for it).
+    threads: the job's cores (a rule's `threads`, snakemake.threads), or None for numba's default.
     """
     @functools.wraps(body)
-    def run(inputs, outputs, params, log):
+    def run(inputs, outputs, params, log, threads=None):
+        if threads is not None:
+            use_threads(int(threads))
         inputs, outputs, params = _files(inputs), _files(outputs), dict(params.items())
         try:
             with _job_log(_log_path(log), body.__module__) as logger:
@@ -40,6 +44,18 @@ def stage(body):
         except DamagedInput as error:
             raise SystemExit(str(error)) from None
     return run
+
+
+def use_threads(threads):
+    """Run numba's parallel loops (the batches' balls) on `threads` threads. numba starts one thread
+    per CPU of the host whatever the job was given: two one-thread jobs on two cores ran four busy
+    threads, and a one-core Slurm job on a 64-core node would run 64."""
+    if "numba" in sys.modules:
+        import numba
+
+        numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+    else:
+        os.environ["NUMBA_NUM_THREADS"] = str(threads)
 
 
 def paths(value):
