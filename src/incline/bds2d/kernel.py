@@ -55,8 +55,8 @@ def _extend(gx, gr, n_all, state, x_end, x_need, x_total, offset, model):
             lx[nl] = gx[k] - offset
             lr[nl] = gr[k]
             nl += 1
-    # np.int64 and np.bool_ around values numba may type as literals: a literal argument compiles a
-    # specialization of its own (three of _build_profile, ~10 s of an empty cache's compile)
+    # np.int64 (and np.bool_ in _simulate) around values numba may type as literals: a literal argument
+    # compiles a specialization of its own (three of _build_profile; benchmarks/kernel_compile.py)
     prof = _build_profile(lx, lr, np.int64(nl), model.R, model.hs, model.length, model.theta, complete,
                           model.r_min, model.r_max)
     return gx, gr, n_all, state, x_end, complete, prof
