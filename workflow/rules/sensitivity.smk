@@ -44,7 +44,7 @@ rule sensitivity_bed:
     wildcard_constraints:
         sensbed="[A-Za-z][A-Za-z0-9_]*",
     # first, as the pipeline's beds (beds.smk)
-    priority: 1
+    priority: 2
     threads: 1
     resources:
         mem_mb=1500,

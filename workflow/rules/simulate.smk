@@ -16,7 +16,7 @@ rule kernels:
         "logs/kernels/{engine}.log",
     benchmark:
         "benchmarks/out/kernels/{engine}.tsv"
-    # first, with the beds (beds.smk)
+    # first, after the beds (beds.smk)
     priority: 1
     threads: 1
     resources:

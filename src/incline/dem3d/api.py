@@ -155,9 +155,15 @@ def launch_state(bed, D, V_i, y, params=None, theta_deg=0.0):
     The centre sits above the edge (x = 0) at top_height + R, lowered by the static overlap under
     gravity so that the ball starts in equilibrium on the sheet; ω = V_i/R about +y rolls it downhill.
     """
-    params = params or Params()
+    return _launch(_sheet_top(bed), D, V_i, y, params or Params(), theta_deg)
+
+
+def _sheet_top(bed):
+    return max(float(bed.attrs.get("top_height", 0.0)), bed_grid(bed)["top"])
+
+
+def _launch(top, D, V_i, y, params, theta_deg):
     R = 0.5 * float(D)
-    top = max(float(bed.attrs.get("top_height", 0.0)), bed_grid(bed)["top"])
     m = params.ball_mass(R)
     k = contact_constants(params, m)[0]
     load = m * params.g * math.cos(math.radians(theta_deg))
@@ -240,9 +246,10 @@ def trace(bed, D, theta_deg, pos, vel, omega, params=None, t_max=None, sample_dt
 
 def _launch_arrays(bed, D, theta_deg, V_i, ys, params):
     n = ys.size
+    top = _sheet_top(bed)   # once: bed_grid's cache key hashes the bed's grains (0.6 s a job, called per ball)
     p0, v0, w0 = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
     for b in range(n):
-        p0[b], v0[b], w0[b] = launch_state(bed, D, V_i, ys[b], params, theta_deg)
+        p0[b], v0[b], w0[b] = _launch(top, D, V_i, ys[b], params, theta_deg)
     return p0, v0, w0
 
 
