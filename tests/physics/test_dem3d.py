@@ -212,6 +212,24 @@ def test_run_batch_record(small_bed):
     assert np.all(ds.stop_distance.values[esc] >= small_bed.attrs["length"])
 
 
+def test_a_batch_sorts_out_its_bed_once_not_once_per_ball(small_bed, monkeypatch):
+    """bed_grid finds its cached grid by hashing the bed's grains, 18 MB on the 24 cm bed: a call per
+    ball's launch was 0.6 s of a 100-ball job. A batch calls it a fixed number of times, whatever its
+    size, and each ball starts where launch_state puts it."""
+    from incline.dem3d import api
+    calls = []
+    real = api.bed_grid
+    monkeypatch.setattr(api, "bed_grid", lambda bed: calls.append(bed) or real(bed))
+    params = dem3d.Params(t_max=0.01)
+    dem3d.run_batch(small_bed, 2e-3, 3.0, 0.05, 12, 11, params)
+    assert len(calls) <= 2
+    ys = np.linspace(0.0, small_bed.attrs["width"], 5, endpoint=False)
+    batch = api._launch_arrays(small_bed, 2e-3, 3.0, 0.05, ys, params)
+    for b, y in enumerate(ys):
+        for launched, alone in zip(batch, dem3d.launch_state(small_bed, 2e-3, 0.05, y, params, 3.0)):
+            np.testing.assert_array_equal(launched[b], alone)
+
+
 def test_run_batch_deterministic_across_threads_and_chunks(small_bed):
     """The same seed gives bit-identical balls with 1 or 2 numba threads and any chunking."""
     import numba

@@ -61,6 +61,9 @@ rule code_stamp:
         "logs/code/{modules}.log",
     wildcard_constraints:
         modules=r"[A-Za-z0-9_.+]+",
+    # with the beds (beds.smk): a bed waits for its stamp, and a stamp of no priority came after the
+    # kernels', whose compiles then took both cores for the sand bed's first 30 s
+    priority: 2
     script:
         "../scripts/code_stamp.py"
 
