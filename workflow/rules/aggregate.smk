@@ -11,6 +11,7 @@ rule cube:
         "logs/cube/{campaign}.log",
     benchmark:
         "benchmarks/out/cube/{campaign}.tsv"
+    priority: PRIORITY_SOON
     threads: 1
     resources:
         mem_mb=4000,

@@ -10,10 +10,7 @@ rule bed:
         "logs/bed/{bed}-{bed_key}.log",
     benchmark:
         "benchmarks/out/bed/{bed}-{bed_key}.tsv"
-    # beds first, then kernels: every simulation waits for its bed, and Snakemake otherwise prefers jobs
-    # with big inputs (a bed's simulations), so that the sand bed started 2 min late; level with the
-    # kernels it started after them, 35 s in (benchmarks/README.md)
-    priority: 2
+    priority: PRIORITY_FIRST
     threads: 1
     resources:
         mem_mb=1500,

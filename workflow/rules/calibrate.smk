@@ -42,8 +42,7 @@ rule calibration_bed:
         "benchmarks/out/calibration/bed_{calbed}.tsv"
     wildcard_constraints:
         calbed="[A-Za-z][A-Za-z0-9_]*",
-    # first, as the pipeline's beds (beds.smk)
-    priority: 2
+    priority: PRIORITY_FIRST
     threads: 1
     resources:
         mem_mb=1500,
@@ -88,6 +87,7 @@ rule calibration_gather:
         best="results/calibration/best.yaml",
     log:
         "logs/calibration/gather.log",
+    priority: PRIORITY_SOON
     threads: 1
     resources:
         mem_mb=1000,

@@ -28,6 +28,14 @@ except grid.ConfigError as error:
 
 SRC = "src"
 
+# Scheduling. At equal priority Snakemake's greedy pick prefers jobs with big inputs, so a bed's
+# simulations went before everything else that was ready (benchmarks/README.md, "Pipeline budgets"):
+# the sand bed began 144 s in, and the cubes, fits and figures all waited for the last batch, then ran
+# one chain after another while a core stood idle. The batches (simulate, the calibration's and the
+# map's points; priority 0) fill the cores around everything else:
+PRIORITY_FIRST = 2  # code stamps and beds: every batch waits for its bed, a bed for its stamp
+PRIORITY_SOON = 1  # the kernels' compiles, traces, cubes, fits, figures, gathers: as soon as they can
+
 
 wildcard_constraints:
     engine="dem3d|bds2d",
@@ -61,9 +69,7 @@ rule code_stamp:
         "logs/code/{modules}.log",
     wildcard_constraints:
         modules=r"[A-Za-z0-9_.+]+",
-    # with the beds (beds.smk): a bed waits for its stamp, and a stamp of no priority came after the
-    # kernels', whose compiles then took both cores for the sand bed's first 30 s
-    priority: 2
+    priority: PRIORITY_FIRST
     script:
         "../scripts/code_stamp.py"
 

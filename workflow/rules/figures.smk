@@ -47,6 +47,7 @@ for fig in (f for f in config["figures"] if f not in EXTRA_FIGURES):
             f"logs/figure/{stem}.log",
         benchmark:
             f"benchmarks/out/figure/{stem}.tsv"
+        priority: PRIORITY_SOON
         resources:
             mem_mb=1000,
             runtime=10,
@@ -73,6 +74,7 @@ rule regime_map:
         "logs/figure/regime_map.log",
     benchmark:
         "benchmarks/out/figure/regime_map.tsv"
+    priority: PRIORITY_SOON
     resources:
         mem_mb=1000,
         runtime=10,
@@ -94,6 +96,7 @@ rule energy_ledger:
         "logs/figure/energy_ledger.log",
     benchmark:
         "benchmarks/out/figure/energy_ledger.tsv"
+    priority: PRIORITY_SOON
     resources:
         mem_mb=1000,
         runtime=10,
@@ -115,6 +118,7 @@ rule bed_figure:
         "logs/figure/bed_{bed}.log",
     benchmark:
         "benchmarks/out/figure/bed_{bed}.tsv"
+    priority: PRIORITY_SOON
     resources:
         mem_mb=1000,
         runtime=10,

@@ -18,6 +18,7 @@ rule fit:
         "logs/fit/{campaign}.log",
     benchmark:
         "benchmarks/out/fit/{campaign}.tsv"
+    priority: PRIORITY_SOON
     threads: 1
     resources:
         mem_mb=2000,
@@ -41,6 +42,7 @@ rule table1:
         "logs/table1.log",
     benchmark:
         "benchmarks/out/table1/table1.tsv"
+    priority: PRIORITY_SOON
     resources:
         mem_mb=1000,
         runtime=10,
@@ -78,6 +80,7 @@ rule scorecard:
         "logs/scorecard.log",
     benchmark:
         "benchmarks/out/scorecard/scorecard.tsv"
+    priority: PRIORITY_SOON
     resources:
         mem_mb=1000,
         runtime=10,

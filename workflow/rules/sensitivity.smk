@@ -43,8 +43,7 @@ rule sensitivity_bed:
         f"benchmarks/out/{SENSITIVITY_NAME}/bed_{{sensbed}}.tsv"
     wildcard_constraints:
         sensbed="[A-Za-z][A-Za-z0-9_]*",
-    # first, as the pipeline's beds (beds.smk)
-    priority: 2
+    priority: PRIORITY_FIRST
     threads: 1
     resources:
         mem_mb=1500,
@@ -90,6 +89,7 @@ rule sensitivity_gather:
         summary=f"{SENSITIVITY_DIR}/summary.md",
     log:
         f"logs/{SENSITIVITY_NAME}/gather.log",
+    priority: PRIORITY_SOON
     threads: 1
     resources:
         mem_mb=2000,

@@ -16,8 +16,7 @@ rule kernels:
         "logs/kernels/{engine}.log",
     benchmark:
         "benchmarks/out/kernels/{engine}.tsv"
-    # first, after the beds (beds.smk)
-    priority: 1
+    priority: PRIORITY_SOON
     threads: 1
     resources:
         mem_mb=800,
@@ -85,6 +84,7 @@ rule trace:
         "logs/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.log",
     benchmark:
         "benchmarks/out/trace/{engine}/{bed}/D{D}_theta{theta}_Vi{Vi}.tsv"
+    priority: PRIORITY_SOON
     threads: 1
     resources:
         mem_mb=800,
