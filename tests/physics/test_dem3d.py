@@ -226,7 +226,7 @@ def test_a_batch_sorts_out_its_bed_once_not_once_per_ball(small_bed, monkeypatch
     ys = np.linspace(0.0, small_bed.attrs["width"], 5, endpoint=False)
     batch = api._launch_arrays(small_bed, 2e-3, 3.0, 0.05, ys, params)
     for b, y in enumerate(ys):
-        for launched, alone in zip(batch, dem3d.launch_state(small_bed, 2e-3, 0.05, y, params, 3.0)):
+        for launched, alone in zip(batch, dem3d.launch_state(small_bed, 2e-3, 0.05, y, params, 3.0), strict=True):
             np.testing.assert_array_equal(launched[b], alone)
 
 
