@@ -8,19 +8,31 @@ from numba import njit
 
 
 @njit(cache=True)
-def _forces(x, y, r, length, width, cell, fx, fy):
+def _cells(length, width, cell):
+    """The cell list's shape: nx cells along x, ny across (1 where fewer than three fit: no wrap-around)."""
+    ny = int(width / cell)
+    return max(1, int(length / cell)), ny if ny >= 3 else 1
+
+
+@njit(cache=True)
+def _work(n, nx, ny):
+    """The arrays every force evaluation refills, allocated once per relaxation (a fresh 5 MB array a
+    call cost a sixth of the call in page faults): each grain's cell, the cells' starts, the grains in
+    cell order (index, x, y, r) and their forces."""
+    return (np.empty(n, np.int64), np.empty(nx * ny + 1, np.int64), np.empty(nx * ny, np.int64),
+            np.empty(n, np.int64), np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n))
+
+
+@njit(cache=True)
+def _forces(x, y, r, length, width, nx, ny, work, fx, fy):
     """Harmonic soft-disk and wall forces through a cell list; returns (energy, largest overlap).
 
     Grains are copied into cell order so that the pair loop reads memory in sequence; each pair is
     visited once (a cell meets itself and four of its eight neighbours). y must lie in [0, width).
     """
+    home, start, fill, members, px, py, pr, gx, gy = work
     n = x.size
-    nx = max(1, int(length / cell))
-    ny = int(width / cell)
-    if ny < 3:
-        ny = 1
-    home = np.empty(n, np.int64)
-    start = np.zeros(nx * ny + 1, np.int64)
+    start[:] = 0
     for i in range(n):
         ix = min(max(int(x[i] / length * nx), 0), nx - 1)
         iy = min(int(y[i] / width * ny), ny - 1)
@@ -28,11 +40,7 @@ def _forces(x, y, r, length, width, cell, fx, fy):
         start[home[i] + 1] += 1
     for c in range(nx * ny):
         start[c + 1] += start[c]
-    fill = start[:-1].copy()
-    members = np.empty(n, np.int64)
-    px = np.empty(n)
-    py = np.empty(n)
-    pr = np.empty(n)
+        fill[c] = start[c]
     for i in range(n):
         a = fill[home[i]]
         members[a] = i
@@ -40,29 +48,39 @@ def _forces(x, y, r, length, width, cell, fx, fy):
         py[a] = y[i]
         pr[a] = r[i]
         fill[home[i]] += 1
-    gx = np.zeros(n)
-    gy = np.zeros(n)
+    gx[:] = 0.0
+    gy[:] = 0.0
     energy = 0.0
     worst = 0.0
     half = 0.5 * width
     for ix in range(nx):
+        right = ix + 1 < nx
         for iy in range(ny):
             c = ix * ny + iy
             c0 = start[c]
             c1 = start[c + 1]
+            if c0 == c1:
+                continue
+            below = iy - 1 if iy > 0 else ny - 1
+            above = iy + 1 if iy + 1 < ny else 0
             for k in range(5):
+                # itself, the cell above, then the next column's three (ny = 1: itself and the next)
                 if k == 0:
                     d = c
                 elif ny == 1:
-                    if k > 1:
+                    if k > 1 or not right:
                         break
-                    d = c + 1 if ix + 1 < nx else -1
+                    d = c + 1
                 elif k == 1:
-                    d = ix * ny + (iy + 1) % ny
+                    d = ix * ny + above
+                elif not right:
+                    break
+                elif k == 2:
+                    d = (ix + 1) * ny + below
+                elif k == 3:
+                    d = c + ny
                 else:
-                    d = (ix + 1) * ny + (iy + k - 3) % ny if ix + 1 < nx else -1
-                if d < 0:
-                    continue
+                    d = (ix + 1) * ny + above
                 d0 = start[d]
                 d1 = start[d + 1]
                 for a in range(c0, c1):
@@ -125,7 +143,8 @@ def _relax(x, y, r, length, width, tolerance, max_steps):
     done, 1 out of steps, 2 stalled (the energy fell less than half over 10 000 steps: jammed).
     """
     n = x.size
-    cell = 2.0 * r.max()
+    nx, ny = _cells(length, width, 2.0 * r.max())
+    work = _work(n, nx, ny)
     fx = np.zeros(n)
     fy = np.zeros(n)
     vx = np.zeros(n)
@@ -133,7 +152,7 @@ def _relax(x, y, r, length, width, tolerance, max_steps):
     dt, dt_max, alpha, alpha0 = 0.1, 0.5, 0.1, 0.1
     since_negative = 0
     max_step = 0.1
-    energy, worst = _forces(x, y, r, length, width, cell, fx, fy)
+    energy, worst = _forces(x, y, r, length, width, nx, ny, work, fx, fy)
     checkpoint = energy
     for step in range(max_steps):
         if worst <= tolerance:
@@ -178,5 +197,5 @@ def _relax(x, y, r, length, width, tolerance, max_steps):
                 sy *= max_step / s
             x[i] += sx
             y[i] = (y[i] + sy) % width
-        energy, worst = _forces(x, y, r, length, width, cell, fx, fy)
+        energy, worst = _forces(x, y, r, length, width, nx, ny, work, fx, fy)
     return 1, max_steps, worst
