@@ -16,9 +16,9 @@ def _cells(length, width, cell):
 
 @njit(cache=True)
 def _work(n, nx, ny):
-    """The arrays every force evaluation refills, allocated once per relaxation (a fresh 5 MB array a
-    call cost a sixth of the call in page faults): each grain's cell, the cells' starts, the grains in
-    cell order (index, x, y, r) and their forces."""
+    """The arrays every force evaluation refills, allocated once per relaxation (allocated afresh, they
+    took ~9 ms of a ~60 ms call on the 24 cm bed): each grain's cell, the cells' starts and fill
+    counters, the grains in cell order (index, x, y, r) and their forces."""
     return (np.empty(n, np.int64), np.empty(nx * ny + 1, np.int64), np.empty(nx * ny, np.int64),
             np.empty(n, np.int64), np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n))
 
