@@ -3,11 +3,12 @@
 Run:  git worktree add /tmp/old 9b4f872
       python benchmarks/bed_relax_ab.py --old /tmp/old [--bed sand] [--config config/config.yaml] [--rounds 2]
 
-The config's bed (its beds.<name> entry) is drawn once by this tree up to its relaxation (beds.generate's
-start positions and radii, captured at the call of _beds_kernel._relax). Each round runs the relaxation
-in two fresh processes (PYTHONPATH=<tree>/src), the other tree's first: each warms its kernel on a tiny bed,
-then times the whole relaxation (time.perf_counter, one thread). The two must end with the same status,
-step count and positions bit for bit (the script says so, or fails).
+The config's bed (its beds.<name> entry as the bed rule reads it, incline.config.bed_geometry) is drawn
+once by this tree up to its relaxation (beds.generate's start positions and radii, captured at the call of
+_beds_kernel._relax). Each round runs the relaxation in two fresh processes (PYTHONPATH=<tree>/src), the
+other tree's first: each warms its kernel on a tiny bed, then times the whole relaxation
+(time.perf_counter, one thread). The two must end with the same status, step count and positions, bit
+for bit (the script says so, or fails).
 """
 import argparse
 import json
@@ -48,11 +49,10 @@ def capture_inputs(config, bed_name, path):
     """The arguments beds.generate hands _relax for the config's bed, saved to path."""
     sys.path.insert(0, str(ROOT / "src"))
     from incline import _beds_kernel, beds
+    from incline.config import bed_geometry
     from incline.units import si
 
-    settings = dict(yaml.safe_load(Path(config).read_text())["beds"][bed_name])
-    for key in ("contact", "barrier_balls"):
-        settings.pop(key, None)
+    settings = bed_geometry(yaml.safe_load(Path(config).read_text()), bed_name)
 
     def capture(x, y, r, length, width, tolerance, max_steps):
         np.savez(path, x=x, y=y, r=r, length=length, width=width, tolerance=tolerance, max_steps=max_steps)
