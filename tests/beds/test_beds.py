@@ -1,4 +1,5 @@
 """Bed generation: fraction, no overlap (periodic images included), no crystalline order, seeds, files."""
+import hashlib
 import os
 import subprocess
 import sys
@@ -128,6 +129,23 @@ def test_seed_is_stable_across_processes(sand_patch):
                          env={**os.environ, "PYTHONHASHSEED": "123"}).stdout.split()
     assert float(out[0]) == float(sand_patch.x.values.sum())
     assert float(out[1]) == float(sand_patch.y.values[123])
+
+
+# sha256 over the grains' x, y, z, r (float64): the beds that 9b4f872's relaxation drew, which the cell list
+# allocated once per relaxation (8eba313) draws again. A strip 1.2 mm wide has one cell across (no wrap-around
+# in the pair loop), one 4 mm wide several (the wrap-around's cells).
+PINNED = {0.0012: "dedcc8b8e1ce5a889bdefc3fdad2d60342aa4158e13c051490fa676e80d94e58",
+          0.004: "066ca0a08950f95c226b09caef58cff90b9d9b0ce36fc47e1e0c184e2ffeabc2"}
+
+
+@pytest.mark.parametrize("width", sorted(PINNED))
+def test_a_bed_keeps_its_bytes_across_versions(width):
+    """Every result on a bed follows from its bytes: a change to the generator that should keep them must."""
+    bed = beds.generate(0.02, width, seed=5, **SAND)
+    digest = hashlib.sha256()
+    for name in ("x", "y", "z", "r"):
+        digest.update(np.ascontiguousarray(bed[name].values, dtype=np.float64).tobytes())
+    assert digest.hexdigest() == PINNED[width]
 
 
 def test_monodisperse_md_bed():
