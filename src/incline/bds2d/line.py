@@ -132,8 +132,9 @@ def _grow_line(gx, gr, n, state, x_end, r_min, r_max, fraction, x_until):
             cap = 2 * gx.size + BLOCK
             nx = np.empty(cap)
             nr = np.empty(cap)
-            nx[:n] = gx[:n]
-            nr[:n] = gr[:n]
+            for k in range(n):    # not nx[:n] = gx[:n]: a slice assignment compiles numba's shape check, 3 s
+                nx[k] = gx[k]
+                nr[k] = gr[k]
             gx, gr = nx, nr
         s = 0.0
         se = 0.0
