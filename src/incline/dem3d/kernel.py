@@ -47,7 +47,8 @@ def run_ball(p0, v0, w0, s, gx, gy, gz, gr, gid, cell_start, samples, events, fl
     status, err = (ST_ERROR, ERR_LIST) if nl < 0 else (-1, ERR_NONE)
     nl = max(nl, 0)
     tally, rows, flight = ev.new_records(pos[0])
-    cur = n_old = nc = step = rest = held = worst_id = 0
+    cur = n_old = nc = held = 0
+    step = rest = worst_id = np.int64(0)   # not 0: a literal compiles fly and write_result twice (docs/kernel.md)
     worst = 0.0
     first, on_sheet, last_half = True, False, False  # last_half: the run ended right after a second half kick
     book, stored_start = lg.new_book(), 0.0          # the energy ledger (ledger.py)

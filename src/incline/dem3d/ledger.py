@@ -13,6 +13,7 @@ and for the Hertz law what the tangential and rolling springs gain or lose as th
 """
 import math
 
+import numpy as np
 from numba import njit
 
 from incline.dem3d.layout import NORMAL_DASHPOT, ROLLING_DASHPOT, ROLLING_FRICTION, SLIDING, TANGENTIAL_DASHPOT
@@ -35,7 +36,7 @@ def no_forces():
 @njit(cache=True, inline="always")
 def new_book():
     """The ledger at the start of a run: nothing charged, nothing stored, nothing touched."""
-    return no_forces(), (0.0, 0.0, 0.0, 0.0, 0.0), 0, 0.0, 0
+    return no_forces(), (0.0, 0.0, 0.0, 0.0, 0.0), np.int64(0), 0.0, np.int64(0)   # typed, as in kernel.run_ball
 
 
 @njit(cache=True, inline="always")
