@@ -49,7 +49,7 @@ def contact_forces(s, rolling, hold_need, nn, nl, n_old, old, new, u, h, dts, t,
         book, tally = lg.fresh_book(book), ev.count_listed(tally, nn, nl)
     for c in range(nn):
         pid, delta, ncx, ncy, ncz, lever = cid[c], cdl[c], cnx[c], cny[c], cnz[c], clv[c]
-        q = st.carried_slot(tab_id, old, n_old, pid)
+        q = st.carried_slot(tab_id, old, n_old, pid, c)
         if delta > worst:
             worst, worst_id = delta, pid
         forces = st.one_contact(s, rolling, ncx, ncy, ncz, delta, lever, q < 0, u, h,

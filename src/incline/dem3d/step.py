@@ -146,14 +146,17 @@ def wall_contacts(px, pz, R, top, sheet, nn):
 
 
 @njit(cache=True, inline="always")
-def carried_slot(tab_id, old, n_old, pid):
-    """The slot of the last step's contact with partner pid, or -1: the contact is new. (One exit, and
-    the table read on every path: see kernel.run_ball on arrays in pieces.)"""
-    q = -1
-    for k in range(n_old):
-        hit = tab_id[old, k] == pid
-        if hit and q < 0:
-            q = k
+def carried_slot(tab_id, old, n_old, pid, c):
+    """The slot of the last step's contact with partner pid, or -1: the contact is new. Slot c is tried
+    first: while no contact begins or ends, a step finds its contacts in the last step's order. A partner
+    holds one slot (a grain touched twice, through the periodic strip, needs a strip narrower than
+    2 (R + r)), so this is the slot the search finds (one exit: see kernel.run_ball on arrays in pieces)."""
+    q = c if c < n_old and tab_id[old, c] == pid else -1
+    if q < 0:
+        for k in range(n_old):
+            hit = tab_id[old, k] == pid
+            if hit and q < 0:
+                q = k
     return q
 
 
