@@ -100,7 +100,7 @@ def test_divergence_angle_recovers_theta_AB_from_noisy_L_star():
     theta = np.array([2.5, 3.0, 3.25, 3.5, 3.75, 4.0, 4.2, 4.6, 5.0])
     A = 0.01                                          # m·degree
     L = np.where(theta < 4.4, A / (4.4 - theta), np.nan) * np.exp(0.10 * rng.standard_normal(theta.size))
-    ab = fit.divergence_angle(theta, L, L * np.exp(-1.96 * 0.1), L * np.exp(1.96 * 0.1), n_boot=400)
+    ab = fit.divergence_angle(theta, L, L * np.exp(-1.96 * 0.1), L * np.exp(1.96 * 0.1))
     assert ab.n == 7 and not ab.reason
     assert ab.theta_AB == pytest.approx(4.4, abs=0.15)
     assert ab.amplitude == pytest.approx(A, rel=0.15)
@@ -108,16 +108,29 @@ def test_divergence_angle_recovers_theta_AB_from_noisy_L_star():
 
 
 def test_divergence_angle_coverage():
-    """Over 200 noisy data sets the 95% CI covers the true θ_AB in 88-99% of them."""
+    """Over 200 noisy data sets of the right form the 95% CI covers the true θ_AB in 88-99% of them."""
     rng = np.random.default_rng(11)
     theta = np.array([1.5, 1.75, 2.0, 2.25, 2.4])
     hits = 0
-    for k in range(200):
+    for _ in range(200):
         L = 0.05 / (2.6 - theta) * np.exp(0.15 * rng.standard_normal(theta.size))
-        ab = fit.divergence_angle(theta, L, L * np.exp(-1.96 * 0.15), L * np.exp(1.96 * 0.15),
-                                          n_boot=300, seed=k)
+        ab = fit.divergence_angle(theta, L, L * np.exp(-1.96 * 0.15), L * np.exp(1.96 * 0.15))
         hits += ab.theta_AB_ci[0] <= 2.6 <= ab.theta_AB_ci[1]
     assert 0.88 <= hits / 200 <= 0.99
+
+
+def test_divergence_angle_ci_carries_the_form_error():
+    """L* of another form, A/(θ_AB − θ)², precise to 2%: the line in 1/L* misfits, and θ_AB rests on the
+    highest angles. The CI (the delete-one-angle jackknife) covers the θ_AB fitted without the highest
+    angle, which a bootstrap over the L* errors alone (±0.002° here) did not."""
+    theta = np.array([2.5, 3.0, 3.25, 3.5, 3.75, 4.0, 4.2])
+    L = 0.01 / (4.4 - theta) ** 2
+    band = (L * np.exp(-1.96 * 0.02), L * np.exp(1.96 * 0.02))
+    ab = fit.divergence_angle(theta, L, *band)
+    without_top = fit.divergence_angle(theta[:-1], L[:-1], band[0][:-1], band[1][:-1], ci=False)
+    assert abs(without_top.theta_AB - ab.theta_AB) > 0.05
+    assert ab.theta_AB_ci[0] <= without_top.theta_AB <= ab.theta_AB_ci[1]
+    assert np.isnan(fit.divergence_angle(theta, L, *band, ci=False).theta_AB_ci[0])
 
 
 @pytest.mark.parametrize("L, word", [([0.01, np.nan, np.nan, np.nan], "fewer than 3"),

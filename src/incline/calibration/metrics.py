@@ -47,7 +47,7 @@ def theta_AB(theta_deg, L_star, L_star_ci_low, L_star_ci_high):
     """θ_AB (degree): where the median stopping distance diverges, L* = A/(θ_AB − θ), fitted on the angles
     with a finite L* (fit.divergence_angle: the scorecard's and Fig. 4's measure). No CI here: the
     sensitivity stage resamples balls."""
-    ab = divergence_angle(theta_deg, L_star, L_star_ci_low, L_star_ci_high, n_boot=0)
+    ab = divergence_angle(theta_deg, L_star, L_star_ci_low, L_star_ci_high, ci=False)
     return Metric(ab.theta_AB, reason=ab.reason if not np.isfinite(ab.theta_AB) else "")
 
 

@@ -70,8 +70,8 @@ _UNITS = {
     "L_star_exponent_ci_low": ("1", "L_star_exponent, lower 95% limit"),
     "L_star_exponent_ci_high": ("1", "L_star_exponent, upper 95% limit"),
     "theta_AB": ("degree", "A-B transition angle: where L_star = A / (theta_AB - theta) diverges"),
-    "theta_AB_ci_low": ("degree", "theta_AB, 2.5% parametric bootstrap percentile"),
-    "theta_AB_ci_high": ("degree", "theta_AB, 97.5% parametric bootstrap percentile"),
+    "theta_AB_ci_low": ("degree", "theta_AB, 95% CI low: delete-one-angle jackknife"),
+    "theta_AB_ci_high": ("degree", "theta_AB, 95% CI high: delete-one-angle jackknife"),
     "theta_AB_amplitude": ("m degree", "A of L_star = A / (theta_AB - theta)"),
     "K": ("m s-2", "constant deceleration above V_l"),
     "V_l": ("m s-1", "crossover speed between constant and viscous friction"),
@@ -247,8 +247,7 @@ def _across_theta(ds, s, boots, reasons):
             if dv.reason:
                 reasons["L_star_amplitude"].append(f"{where}: {dv.reason}")
             ab = divergence_angle(thetas, ds["L_star"].values[i, :, x], ds["L_star_ci_low"].values[i, :, x],
-                                  ds["L_star_ci_high"].values[i, :, x], n_boot=int(s["n_boot"]),
-                                  seed=_point_seed(s["seed"], (i, x, 1 << 21)))
+                                  ds["L_star_ci_high"].values[i, :, x])
             res["theta_AB"][i, x] = ab.theta_AB
             res["theta_AB_ci_low"][i, x], res["theta_AB_ci_high"][i, x] = ab.theta_AB_ci
             res["theta_AB_amplitude"][i, x] = ab.amplitude

@@ -209,7 +209,7 @@ def L_star_divergence(theta_deg, L_star, theta_T):
 @dataclass(frozen=True)
 class DivergenceAngleFit:
     theta_AB: float         # degree, where L* = A/(θ_AB − θ) diverges
-    theta_AB_ci: tuple      # (low, high) degree, 95% parametric bootstrap over the L* errors
+    theta_AB_ci: tuple      # (low, high) degree, 95%: the delete-one-angle jackknife
     amplitude: float        # m·degree, A
     n: int                  # angles with a finite L* in the fit
     reason: str = ""
@@ -227,22 +227,36 @@ def _inverse_line(theta, inv_L, w):
     return beta[0], beta[1]
 
 
-def _divergence(c0, c1):
-    """θ_AB = −c0/c1 and A = −1/c1 where 1/L* falls (c1 < 0); NaN elsewhere."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ok = c1 < 0
-        return np.where(ok, -c0 / c1, np.nan), np.where(ok, -1.0 / c1, np.nan)
+def _divergence(theta, L, w):
+    """(θ_AB, A) of the weighted line through 1/L*: where it falls to zero, θ_AB = −c0/c1, A = −1/c1;
+    NaN where it does not fall (c1 ≥ 0)."""
+    c0, c1 = (float(c[0]) for c in _inverse_line(theta, 1.0 / L[None, :], w))
+    return (-c0 / c1, -1.0 / c1) if c1 < 0 else (np.nan, np.nan)
 
 
-def divergence_angle(theta_deg, L_star, L_star_ci_low=None, L_star_ci_high=None, *, n_boot=500, seed=0):
+def _jackknife_ci(theta, L, w, theta_AB):
+    """95% CI of θ_AB by the delete-one-angle jackknife, t with m − 1 degrees of freedom: NaN, and why,
+    if a fit without one of the angles has no divergence."""
+    m = theta.size
+    keep = ~np.eye(m, dtype=bool)
+    loo = np.array([_divergence(theta[k], L[k], w[k])[0] for k in keep])
+    if not np.isfinite(loo).all():
+        return (np.nan, np.nan), "without one of the angles 1/L* does not fall: no CI"
+    half = stats.t.ppf(0.975, m - 1) * np.sqrt((m - 1) / m * np.sum((loo - loo.mean()) ** 2))
+    return (float(theta_AB - half), float(theta_AB + half)), ""
+
+
+def divergence_angle(theta_deg, L_star, L_star_ci_low=None, L_star_ci_high=None, *, ci=True):
     """θ_AB (degree): the angle where the median stopping distance diverges, L* = A/(θ_AB − θ) (paper
     Sec. III, Fig. 4), fitted on the angles with a finite L* (regime A: more than half the balls trapped).
 
     The form is a line in 1/L* = (θ_AB − θ)/A, fitted by weighted least squares; θ_AB is where it falls
     to zero, as θ_T is where α's line does. Each L*'s error is relative, s = ln(high/low)/(2 × 1.96)
     from its 95% interval (Kaplan–Meier's Greenwood band), so 1/L* carries s/L*; where no interval is
-    finite every angle weighs alike in ln L*. The CI is a parametric bootstrap: ln L* ~ N(ln L*, s),
-    refitted n_boot times (a replicate whose 1/L* does not fall has no θ_AB).
+    finite every angle weighs alike in ln L*. The weights put θ_AB on the angles nearest it, and the
+    CI (ci=True) is the delete-one-angle jackknife: it carries how far θ_AB rests on any one angle, the
+    form's error with the L*s' own. A bootstrap over the L* errors alone holds the form fixed, and its
+    CI can be a hundred times narrower than the shift from dropping one angle (docs/physics.md).
     """
     theta = np.asarray(theta_deg, dtype=np.float64).ravel()
     L = np.asarray(L_star, dtype=np.float64).ravel()
@@ -261,17 +275,8 @@ def divergence_angle(theta_deg, L_star, L_star_ci_low=None, L_star_ci_high=None,
     good = np.isfinite(s) & (s > 0)
     s = np.where(good, s, np.median(s[good]) if good.any() else 1.0)
     w = (L / s) ** 2                                  # 1/σ² of 1/L*, σ = s/L
-    c0, c1 = _inverse_line(theta, 1.0 / L[None, :], w)
-    theta_AB, A = (float(v[0]) for v in _divergence(c0, c1))
+    theta_AB, A = _divergence(theta, L, w)
     if not np.isfinite(theta_AB):
         return replace(nan, reason="1/L* does not fall with θ: no divergence ahead")
-    rng = np.random.default_rng(seed)
-    replicas = L * np.exp(s * rng.standard_normal((int(n_boot), m)))
-    b0, b1 = _inverse_line(theta, 1.0 / replicas, w)
-    boot, _ = _divergence(b0, b1)
-    ci, reason = (np.nan, np.nan), ""
-    if n_boot >= 20 and np.isfinite(boot).mean() >= 0.5:
-        ci = (float(np.nanpercentile(boot, 2.5)), float(np.nanpercentile(boot, 97.5)))
-    elif n_boot >= 20:
-        reason = "fewer than half of the bootstrap replicates diverge: no CI"
-    return DivergenceAngleFit(theta_AB, ci, A, m, reason)
+    band, reason = _jackknife_ci(theta, L, w, theta_AB) if ci else ((np.nan, np.nan), "")
+    return DivergenceAngleFit(theta_AB, band, A, m, reason)
