@@ -51,7 +51,7 @@ def draw_paper_theta_AB(ax, paper, D_values, note=""):
 def median_figure(cube, fit, curves, log, paper, paper_D, title, note=""):
     """Figs. 4 and 5: one L* curve per (label, colour, marker keywords, selection) of curves, θ_T of each,
     the paper's θ_AB for the diameters paper_D (m), on a log L* axis unless log is False."""
-    fig, ax = c.single_panel(figsize=(6.4, 4.8))
+    fig, ax = c.single_panel(figsize=(9.0, 4.8))   # the legend (up to ~15 entries) beside the axes, not over the data
     if log:   # before the data: an axis with no positive value then keeps its default limits
         ax.set_yscale("log")
     thetas = c.values(fit["theta"])
@@ -60,7 +60,7 @@ def median_figure(cube, fit, curves, log, paper, paper_D, title, note=""):
         handles += draw_median_curves(ax, fit, thetas, color, label, marker, row=k, **sel)
     handles += draw_paper_theta_AB(ax, paper, paper_D, note)
     c.finish(ax, "θ (degree)", f"median stopping distance {c.LSTAR} (cm)", c.engine_title(cube, title), handles,
-             loc="upper left", fontsize=7)
+             loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, fontsize=7)
     return fig
 
 
