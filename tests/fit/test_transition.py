@@ -133,6 +133,13 @@ def test_divergence_angle_ci_carries_the_form_error():
     assert np.isnan(fit.divergence_angle(theta, L, *band, ci=False).theta_AB_ci[0])
 
 
+def test_divergence_angle_without_a_divergence_for_some_angle_has_no_ci():
+    """1/L* = 100, 40, 60 m-1 at 2, 3, 4°: the line falls, but without the 2° point it rises, so the
+    jackknife has no θ_AB there: θ_AB stands, its CI is NaN and the reason says why."""
+    ab = fit.divergence_angle([2.0, 3.0, 4.0], [0.01, 0.025, 1 / 60])
+    assert np.isfinite(ab.theta_AB) and np.isnan(ab.theta_AB_ci).all() and "no CI" in ab.reason
+
+
 @pytest.mark.parametrize("L, word", [([0.01, np.nan, np.nan, np.nan], "fewer than 3"),
                                      ([0.05, 0.04, 0.03, 0.02], "does not fall")])
 def test_divergence_angle_degenerate(L, word):
